@@ -1,0 +1,52 @@
+#pragma once
+/// @file Axis-aligned boxes with integer corners: cages, parts and joint regions are all boxes.
+
+#include <optional>
+#include <string>
+
+#include "rif/geometry/direction.hpp"
+#include "rif/geometry/vec.hpp"
+
+namespace rif {
+
+/// An axis-aligned box [min, max] with integer corners. A box is proper when min < max on every
+/// axis; boxes that are flat on one axis are used for contact rectangles.
+struct Box {
+  Vec3i min;
+  Vec3i max;
+
+  /// max - min.
+  constexpr Vec3i size() const { return max - min; }
+  /// True when min < max on every axis.
+  constexpr bool is_proper() const { return min.x < max.x && min.y < max.y && min.z < max.z; }
+  /// Volume (0 for flat boxes). Callers keep boxes small enough not to overflow 64 bits.
+  Length volume() const;
+  /// True when the open interiors intersect (touching faces do not count).
+  bool overlaps_interior(const Box& other) const;
+  /// The smallest box containing both.
+  Box united(const Box& other) const;
+  /// This box moved by t.
+  Box translated(const Vec3i& t) const { return {min + t, max + t}; }
+  constexpr auto operator<=>(const Box&) const = default;
+};
+
+/// A face contact between two proper boxes: they touch on a rectangle of positive area.
+struct BoxContact {
+  /// Normal of the contact pointing from the first box to the second.
+  Direction normal;
+  /// The contact rectangle (flat along the normal's axis).
+  Box rectangle;
+};
+
+/// The face contact from a to b, if the boxes touch on a patch of positive area and do not
+/// overlap. Boxes that share only an edge or a corner are not in contact.
+std::optional<BoxContact> face_contact(const Box& a, const Box& b);
+
+/// True when moving `moving` along d by any positive distance (up to infinity) makes its interior
+/// meet the interior of `obstacle`: the obstacle lies in the swept path.
+bool in_swept_path(const Box& moving, Direction d, const Box& obstacle);
+
+/// "[[x0, y0, z0], [x1, y1, z1]]".
+std::string to_string(const Box& b);
+
+}  // namespace rif

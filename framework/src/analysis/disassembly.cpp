@@ -1,0 +1,320 @@
+#include "rif/analysis/disassembly.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <deque>
+#include <limits>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "rif/analysis/interlocking.hpp"
+
+namespace rif {
+
+std::string_view to_string(DisassemblyStatus status) {
+  switch (status) {
+    case DisassemblyStatus::Disassembled: return "disassembled";
+    case DisassemblyStatus::Deadlocked: return "deadlocked";
+    case DisassemblyStatus::NotFound: return "not_found";
+  }
+  return "not_found";
+}
+
+// =============================================================================================
+// Furniture: straight-line removal to infinity.
+
+namespace {
+
+// R(d): a -> b when a, leaving to infinity along d, meets b (b lies in a's swept path) or a joint
+// keeps a from sliding along d relative to b. Both rules are symmetric under (a, d) <-> (b, -d),
+// so BlockingGraphs' transpose invariant holds for these graphs too.
+BlockingGraphs removal_graphs(const Assembly& assembly) {
+  const std::size_t n = assembly.parts.size();
+  BlockingGraphs g(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      for (Direction d : {Direction::PosX, Direction::PosY, Direction::PosZ}) {
+        if (in_swept_path(assembly.parts[a].box, d, assembly.parts[b].box)) g.add_block(a, b, d);
+        if (in_swept_path(assembly.parts[a].box, opposite(d), assembly.parts[b].box)) g.add_block(a, b, opposite(d));
+      }
+    }
+  }
+  for (const AssemblyJoint& j : assembly.joints) g.add_joint(j.a, j.b, j.free_direction_of_a);
+  return g;
+}
+
+// Parts reachable from `start` in G(d) without leaving `within`.
+PartSet closure_within(const BlockingGraphs& g, Direction d, std::size_t start, const PartSet& within) {
+  PartSet visited(g.part_count());
+  visited.insert(start);
+  std::vector<std::size_t> stack{start};
+  while (!stack.empty()) {
+    const std::size_t u = stack.back();
+    stack.pop_back();
+    PartSet next = g.successors(d, u) & within;
+    next -= visited;
+    for (std::size_t v = next.first(); v < g.part_count(); v = next.next(v)) {
+      visited.insert(v);
+      stack.push_back(v);
+    }
+  }
+  return visited;
+}
+
+}  // namespace
+
+DisassemblyPlan plan_disassembly(const Assembly& assembly) {
+  DisassemblyPlan plan;
+  const std::size_t n = assembly.parts.size();
+  const BlockingGraphs g = removal_graphs(assembly);
+  PartSet remaining = PartSet::full(n);
+  plan.states = 1;
+  // Removing a group never adds an obstacle, so whatever is removable now stays removable after
+  // other removals: greedily taking out the smallest removable group cannot lose a solution.
+  while (remaining.count() > 1) {
+    std::optional<std::pair<PartSet, Direction>> best;
+    for (std::size_t i = remaining.first(); i < n; i = remaining.next(i)) {
+      for (Direction d : kAllDirections) {
+        PartSet group = closure_within(g, d, i, remaining);
+        if (group == remaining) continue;
+        if (!best || group.count() < best->first.count()) best.emplace(std::move(group), d);
+        if (best->first.count() == 1) break;
+      }
+      if (best && best->first.count() == 1) break;
+    }
+    if (!best) {
+      plan.status = DisassemblyStatus::Deadlocked;
+      plan.stuck_parts = remaining.members();
+      return plan;
+    }
+    plan.moves.push_back({best->first.members(), best->second, std::nullopt});
+    remaining -= best->first;
+    ++plan.states;
+  }
+  plan.status = DisassemblyStatus::Disassembled;
+  return plan;
+}
+
+// =============================================================================================
+// Voxel puzzles: breadth-first search over relative configurations.
+
+namespace {
+
+constexpr int kFree = std::numeric_limits<int>::max();
+
+// A finite gap: local part `behind` can move `cells` cells along the direction before touching
+// local part `ahead`.
+struct Gap {
+  std::uint32_t behind;
+  std::uint32_t ahead;
+  int cells;
+};
+
+// What one configuration allows, per direction: the finite gaps (nearest pairs on each line) and,
+// as bitset rows, which parts touch which in that direction (gap 0).
+struct Mobility {
+  std::array<std::vector<Gap>, 6> gaps;
+  std::array<BlockingGraphs, 6> touching;  // only touching[d] of G(d) is used; rows per part
+};
+
+struct VoxelPlanner {
+  const VoxelAssembly& assembly;
+  VoxelPlanOptions options;
+  std::size_t states = 0;
+  // Configurations (parts + relative offsets) already proven impossible to take apart.
+  std::unordered_set<std::string> deadlocked_memo;
+
+  struct Result {
+    DisassemblyStatus status;
+    std::vector<DisassemblyMove> moves;
+  };
+
+  // Only the nearest pairs on each line matter: a group's travel along d is bounded by its cell
+  // directly behind each foreign cell, so sorting cells along each axis finds every constraint.
+  void mobility(const std::vector<std::size_t>& parts, const std::vector<Vec3i>& offsets, Mobility& out) const {
+    const std::size_t m = parts.size();
+    struct Cell { Length u, v, w; std::uint32_t part; };
+    std::vector<Cell> cells;
+    for (int ax = 0; ax < 3; ++ax) {
+      const int u = (ax + 1) % 3;
+      const int v = (ax + 2) % 3;
+      cells.clear();
+      for (std::size_t i = 0; i < m; ++i) {
+        for (const Vec3i& c : assembly.cells()[parts[i]]) {
+          const Vec3i p = c + offsets[i];
+          cells.push_back({p[u], p[v], p[ax], static_cast<std::uint32_t>(i)});
+        }
+      }
+      std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
+        return std::tie(a.u, a.v, a.w) < std::tie(b.u, b.v, b.w);
+      });
+      const Direction pos = make_direction(ax, +1);
+      const Direction neg = make_direction(ax, -1);
+      auto& fwd = out.gaps[index(pos)];
+      auto& bwd = out.gaps[index(neg)];
+      fwd.clear();
+      bwd.clear();
+      for (std::size_t k = 1; k < cells.size(); ++k) {
+        const Cell& behind = cells[k - 1];
+        const Cell& ahead = cells[k];
+        if (behind.u != ahead.u || behind.v != ahead.v || behind.part == ahead.part) continue;
+        const int g = static_cast<int>(ahead.w - behind.w - 1);
+        fwd.push_back({behind.part, ahead.part, g});
+        bwd.push_back({ahead.part, behind.part, g});
+      }
+      for (Direction d : {pos, neg}) {
+        auto& list = out.gaps[index(d)];
+        std::sort(list.begin(), list.end(), [](const Gap& a, const Gap& b) {
+          return std::tie(a.behind, a.ahead, a.cells) < std::tie(b.behind, b.ahead, b.cells);
+        });
+        // Keep the smallest gap per ordered pair.
+        list.erase(std::unique(list.begin(), list.end(), [](const Gap& a, const Gap& b) {
+                     return a.behind == b.behind && a.ahead == b.ahead;
+                   }), list.end());
+        out.touching[index(d)] = BlockingGraphs(m);
+        for (const Gap& g : list) {
+          if (g.cells == 0) out.touching[index(d)].add_block(g.behind, g.ahead, d);
+        }
+      }
+    }
+  }
+
+  // Keys are the parts and their offsets relative to the first part: moving a group along d and
+  // moving the rest along -d give the same key.
+  static std::string key_of(const std::vector<std::size_t>& parts, const std::vector<Vec3i>& offsets) {
+    std::string key;
+    key.resize(parts.size() * 16);
+    const Vec3i base = offsets[0];
+    char* out = key.data();
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const Vec3i r = offsets[i] - base;
+      const std::int32_t vals[4] = {static_cast<std::int32_t>(parts[i]), static_cast<std::int32_t>(r.x),
+                                    static_cast<std::int32_t>(r.y), static_cast<std::int32_t>(r.z)};
+      std::memcpy(out, vals, sizeof vals);
+      out += sizeof vals;
+    }
+    return key;
+  }
+
+  static std::vector<Vec3i> offsets_of(const std::string& key) {
+    std::vector<Vec3i> offsets(key.size() / 16);
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+      std::int32_t vals[4];
+      std::memcpy(vals, key.data() + i * 16, sizeof vals);
+      offsets[i] = {vals[1], vals[2], vals[3]};
+    }
+    return offsets;
+  }
+
+  static DisassemblyMove make_move(const std::vector<std::size_t>& parts, const PartSet& group, Direction d,
+                                   std::optional<int> distance) {
+    // Moving a group along d is the same as moving the rest along -d: name the smaller side.
+    std::vector<std::size_t> inside, outside;
+    for (std::size_t i = 0; i < parts.size(); ++i) (group.contains(i) ? inside : outside).push_back(parts[i]);
+    if (outside.size() < inside.size()) return {outside, opposite(d), distance};
+    return {inside, d, distance};
+  }
+
+  Result solve(const std::vector<std::size_t>& parts, const std::vector<Vec3i>& start) {
+    const std::size_t m = parts.size();
+    if (m <= 1) return {DisassemblyStatus::Disassembled, {}};
+    std::string start_key = key_of(parts, start);
+    if (deadlocked_memo.count(start_key)) return {DisassemblyStatus::Deadlocked, {}};
+
+    struct Node {
+      std::size_t parent;
+      DisassemblyMove move;  // the move that led here from parent
+    };
+    // Keys live in a deque (stable addresses) and the index maps views of them to node numbers,
+    // so each configuration is stored once.
+    std::deque<std::string> keys;
+    std::vector<Node> nodes;
+    std::unordered_map<std::string_view, std::size_t> seen;
+    keys.push_back(start_key);
+    nodes.push_back({0, {}});
+    seen.emplace(keys.back(), 0);
+    Mobility mob;
+    std::vector<PartSet> groups_tried;
+
+    for (std::size_t cur = 0; cur < nodes.size(); ++cur) {
+      if (++states > options.max_states) return {DisassemblyStatus::NotFound, {}};
+      const std::vector<Vec3i> offsets = offsets_of(keys[cur]);
+      mobility(parts, offsets, mob);
+      for (Direction d : kAllDirections) {
+        const BlockingGraphs& touching = mob.touching[index(d)];
+        groups_tried.clear();
+        for (std::size_t seed = 0; seed < m; ++seed) {
+          // The smallest group that must come along when `seed` moves one cell along d.
+          PartSet group = reachable(touching, d, seed);
+          if (group.count() == m) continue;
+          if (std::find(groups_tried.begin(), groups_tried.end(), group) != groups_tried.end()) continue;
+          groups_tried.push_back(group);
+          int travel = kFree;
+          for (const Gap& g : mob.gaps[index(d)]) {
+            if (group.contains(g.behind) && !group.contains(g.ahead)) travel = std::min(travel, g.cells);
+          }
+          if (travel == kFree) {
+            Result r = separate(parts, offsets, group, d);
+            if (r.status == DisassemblyStatus::NotFound) return r;
+            if (r.status == DisassemblyStatus::Disassembled) {
+              std::vector<DisassemblyMove> path;
+              for (std::size_t at = cur; at != 0; at = nodes[at].parent) path.push_back(nodes[at].move);
+              std::reverse(path.begin(), path.end());
+              path.insert(path.end(), r.moves.begin(), r.moves.end());
+              return {DisassemblyStatus::Disassembled, std::move(path)};
+            }
+            continue;
+          }
+          for (int dist = 1; dist <= travel; ++dist) {
+            std::vector<Vec3i> next = offsets;
+            for (std::size_t i = group.first(); i < m; i = group.next(i)) next[i] += unit(d) * dist;
+            std::string key = key_of(parts, next);
+            if (seen.count(key)) continue;
+            keys.push_back(std::move(key));
+            seen.emplace(keys.back(), nodes.size());
+            nodes.push_back({cur, make_move(parts, group, d, dist)});
+          }
+        }
+      }
+    }
+    deadlocked_memo.insert(std::move(start_key));
+    return {DisassemblyStatus::Deadlocked, {}};
+  }
+
+  // The group leaves to infinity along d: plan both halves on their own.
+  Result separate(const std::vector<std::size_t>& parts, const std::vector<Vec3i>& offsets, const PartSet& group,
+                  Direction d) {
+    std::vector<std::size_t> group_parts, rest_parts;
+    std::vector<Vec3i> group_offsets, rest_offsets;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      (group.contains(i) ? group_parts : rest_parts).push_back(parts[i]);
+      (group.contains(i) ? group_offsets : rest_offsets).push_back(offsets[i]);
+    }
+    Result rest = solve(rest_parts, rest_offsets);
+    if (rest.status != DisassemblyStatus::Disassembled) return rest;
+    Result inner = solve(group_parts, group_offsets);
+    if (inner.status != DisassemblyStatus::Disassembled) return inner;
+    std::vector<DisassemblyMove> moves{make_move(parts, group, d, std::nullopt)};
+    moves.insert(moves.end(), rest.moves.begin(), rest.moves.end());
+    moves.insert(moves.end(), inner.moves.begin(), inner.moves.end());
+    return {DisassemblyStatus::Disassembled, std::move(moves)};
+  }
+};
+
+}  // namespace
+
+DisassemblyPlan plan_disassembly(const VoxelAssembly& assembly, const VoxelPlanOptions& options) {
+  VoxelPlanner planner{assembly, options, 0, {}};
+  std::vector<std::size_t> parts(assembly.part_count());
+  for (std::size_t i = 0; i < parts.size(); ++i) parts[i] = i;
+  const auto result = planner.solve(parts, std::vector<Vec3i>(parts.size()));
+  DisassemblyPlan plan;
+  plan.status = result.status;
+  plan.states = std::min(planner.states, options.max_states);
+  plan.moves = result.moves;
+  if (plan.status != DisassemblyStatus::Disassembled) plan.stuck_parts = parts;
+  return plan;
+}
+
+}  // namespace rif

@@ -1,0 +1,207 @@
+#include <algorithm>
+#include <stdexcept>
+
+#include "rif/geometry/box.hpp"
+#include "rif/geometry/direction.hpp"
+#include "rif/geometry/rotation.hpp"
+#include "rif/geometry/vec.hpp"
+
+namespace rif {
+
+std::string to_string(const Vec3i& v) {
+  return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + "]";
+}
+
+std::string_view to_string(Direction d) {
+  static constexpr std::string_view names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  return names[index(d)];
+}
+
+std::optional<Direction> parse_direction(std::string_view text) {
+  int sgn = 1;
+  if (!text.empty() && (text[0] == '+' || text[0] == '-')) {
+    sgn = text[0] == '-' ? -1 : 1;
+    text.remove_prefix(1);
+  }
+  if (text.size() != 1) return std::nullopt;
+  switch (text[0]) {
+    case 'x': case 'X': return make_direction(0, sgn);
+    case 'y': case 'Y': return make_direction(1, sgn);
+    case 'z': case 'Z': return make_direction(2, sgn);
+    default: return std::nullopt;
+  }
+}
+
+Length Box::volume() const {
+  const Vec3i s = size();
+  if (s.x <= 0 || s.y <= 0 || s.z <= 0) return 0;
+  return s.x * s.y * s.z;
+}
+
+bool Box::overlaps_interior(const Box& o) const {
+  for (int a = 0; a < 3; ++a) {
+    if (std::max(min[a], o.min[a]) >= std::min(max[a], o.max[a])) return false;
+  }
+  return true;
+}
+
+Box Box::united(const Box& o) const {
+  Box r;
+  for (int a = 0; a < 3; ++a) {
+    r.min[a] = std::min(min[a], o.min[a]);
+    r.max[a] = std::max(max[a], o.max[a]);
+  }
+  return r;
+}
+
+std::optional<BoxContact> face_contact(const Box& a, const Box& b) {
+  // Exactly one axis may have the boxes meeting at a plane; the other two must overlap with
+  // positive length so that the contact patch has positive area.
+  int touching_axis = -1;
+  int sgn = 0;
+  Box rect;
+  for (int ax = 0; ax < 3; ++ax) {
+    const Length lo = std::max(a.min[ax], b.min[ax]);
+    const Length hi = std::min(a.max[ax], b.max[ax]);
+    if (lo < hi) {
+      rect.min[ax] = lo;
+      rect.max[ax] = hi;
+      continue;
+    }
+    if (lo > hi || touching_axis != -1) return std::nullopt;  // apart, or only an edge/corner
+    touching_axis = ax;
+    sgn = (a.max[ax] == b.min[ax]) ? 1 : -1;
+    rect.min[ax] = rect.max[ax] = lo;
+  }
+  if (touching_axis == -1) return std::nullopt;  // interiors overlap
+  return BoxContact{make_direction(touching_axis, sgn), rect};
+}
+
+bool in_swept_path(const Box& moving, Direction d, const Box& obstacle) {
+  // The swept volume is the moving box stretched to infinity along d; intersect open interiors.
+  const int ax = axis(d);
+  for (int a = 0; a < 3; ++a) {
+    if (a == ax) continue;
+    if (std::max(moving.min[a], obstacle.min[a]) >= std::min(moving.max[a], obstacle.max[a])) {
+      return false;
+    }
+  }
+  return sign(d) > 0 ? obstacle.max[ax] > moving.min[ax] : obstacle.min[ax] < moving.max[ax];
+}
+
+std::string to_string(const Box& b) { return "[" + to_string(b.min) + ", " + to_string(b.max) + "]"; }
+
+// ---------------------------------------------------------------------------------------------
+// Rotations
+
+Rotation Rotation::from_matrix(const std::array<std::array<int, 3>, 3>& m) {
+  int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  for (int r = 0; r < 3; ++r) {
+    int nonzero = 0;
+    for (int c = 0; c < 3; ++c) {
+      if (m[r][c] != 0 && m[r][c] != 1 && m[r][c] != -1) det = 0;
+      nonzero += m[r][c] != 0;
+    }
+    if (nonzero != 1) det = 0;
+  }
+  if (det != 1) {
+    throw std::invalid_argument("rotation must be a signed permutation matrix with determinant +1");
+  }
+  Rotation r;
+  r.m_ = m;
+  return r;
+}
+
+const std::array<Rotation, 24>& Rotation::all() {
+  static const std::array<Rotation, 24> rotations = [] {
+    std::array<Rotation, 24> out;
+    int n = 0;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto& p : perms) {
+      for (int signs = 0; signs < 8; ++signs) {
+        std::array<std::array<int, 3>, 3> m{};
+        for (int r = 0; r < 3; ++r) m[r][p[r]] = (signs >> r & 1) ? -1 : 1;
+        try {
+          out[n] = from_matrix(m);
+          ++n;
+        } catch (const std::invalid_argument&) {
+          // det -1: a reflection, not a rotation.
+        }
+      }
+    }
+    return out;
+  }();
+  return rotations;
+}
+
+Rotation Rotation::about_axis(int ax, int turns) {
+  turns = ((turns % 4) + 4) % 4;
+  const int u = (ax + 1) % 3;
+  const int v = (ax + 2) % 3;
+  std::array<std::array<int, 3>, 3> q{};
+  q[ax][ax] = 1;
+  q[v][u] = 1;   // u -> v
+  q[u][v] = -1;  // v -> -u
+  Rotation step = from_matrix(q);
+  Rotation r;
+  for (int i = 0; i < turns; ++i) r = step * r;
+  return r;
+}
+
+Vec3i Rotation::apply(const Vec3i& v) const {
+  Vec3i out;
+  for (int r = 0; r < 3; ++r) out[r] = m_[r][0] * v.x + m_[r][1] * v.y + m_[r][2] * v.z;
+  return out;
+}
+
+Direction Rotation::apply(Direction d) const {
+  const Vec3i v = apply(unit(d));
+  for (int a = 0; a < 3; ++a) {
+    if (v[a] != 0) return make_direction(a, static_cast<int>(v[a]));
+  }
+  return d;  // unreachable for a valid rotation
+}
+
+Box Rotation::apply(const Box& b) const {
+  const Vec3i p = apply(b.min);
+  const Vec3i q = apply(b.max);
+  Box out;
+  for (int a = 0; a < 3; ++a) {
+    out.min[a] = std::min(p[a], q[a]);
+    out.max[a] = std::max(p[a], q[a]);
+  }
+  return out;
+}
+
+Rotation Rotation::operator*(const Rotation& o) const {
+  Rotation r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      int s = 0;
+      for (int k = 0; k < 3; ++k) s += m_[i][k] * o.m_[k][j];
+      r.m_[i][j] = s;
+    }
+  }
+  return r;
+}
+
+Rotation Rotation::inverse() const {
+  Rotation r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r.m_[i][j] = m_[j][i];
+  }
+  return r;
+}
+
+Transform Transform::operator*(const Transform& o) const {
+  return {rotation * o.rotation, rotation.apply(o.translation) + translation};
+}
+
+Transform Transform::inverse() const {
+  const Rotation inv = rotation.inverse();
+  return {inv, -inv.apply(translation)};
+}
+
+}  // namespace rif

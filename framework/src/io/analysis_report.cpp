@@ -46,8 +46,8 @@ std::string join(const std::vector<std::string>& items, const char* sep = " ") {
 
 }  // namespace
 
-nlohmann::json to_json(const AnalysisReport& r) {
-  nlohmann::json j;
+nlohmann::ordered_json to_json(const AnalysisReport& r) {
+  nlohmann::ordered_json j;
   j["name"] = r.name;
   j["parts"] = r.part_names.size();
   j["keys"] = names(r, r.interlocking.keys.members());
@@ -56,19 +56,19 @@ nlohmann::json to_json(const AnalysisReport& r) {
     j["declared_keys"] = names(r, r.declared_keys);
     j["interlocking_with_declared_keys"] = r.interlocking_with_declared_keys;
   }
-  nlohmann::json movable = nlohmann::json::object();
+  nlohmann::ordered_json movable = nlohmann::ordered_json::object();
   for (Direction d : kAllDirections) {
-    nlohmann::json groups = nlohmann::json::array();
+    nlohmann::ordered_json groups = nlohmann::ordered_json::array();
     for (const PartSet& g : r.interlocking.movable[index(d)]) groups.push_back(names(r, g.members()));
     movable[std::string(to_string(d))] = groups;
   }
   j["movable"] = movable;
-  nlohmann::json moves = nlohmann::json::array();
+  nlohmann::ordered_json moves = nlohmann::ordered_json::array();
   for (const DisassemblyMove& m : r.disassembly.moves) {
-    nlohmann::json mj;
+    nlohmann::ordered_json mj;
     mj["parts"] = names(r, m.parts);
     mj["direction"] = std::string(to_string(m.direction));
-    mj["distance"] = m.distance ? nlohmann::json(*m.distance) : nlohmann::json(nullptr);
+    mj["distance"] = m.distance ? nlohmann::ordered_json(*m.distance) : nlohmann::ordered_json(nullptr);
     moves.push_back(mj);
   }
   j["disassembly"] = {{"status", std::string(to_string(r.disassembly.status))},

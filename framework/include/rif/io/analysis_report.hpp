@@ -28,8 +28,8 @@ AnalysisReport analyze(const Assembly& assembly);
 /// Analyzes a voxel assembly with the given search bound.
 AnalysisReport analyze(const VoxelAssembly& assembly, const VoxelPlanOptions& options);
 
-/// The JSON object: name, parts, keys, interlocking, movable, disassembly{status, states, moves}.
-nlohmann::json to_json(const AnalysisReport& report);
+/// The JSON object (keys in this order): name, parts, keys, interlocking, movable, disassembly{status, states, moves}.
+nlohmann::ordered_json to_json(const AnalysisReport& report);
 /// Human-readable text, several lines, ending in a newline.
 std::string to_text(const AnalysisReport& report);
 

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for rif and builds it:
+#   1. installs the build dependencies from Debian packages (only those missing);
+#   2. configures a Release build in ./build (ccache when available) and builds with -j2.
+# Usage: bash tools/setup.sh [--no-build]
+# Environment: RIF_BUILD_DIR (default: build), RIF_JOBS (default: 2).
+set -euo pipefail
+
+cd "$(dirname "$0")/.."
+build_dir=${RIF_BUILD_DIR:-build}
+jobs=${RIF_JOBS:-2}
+
+packages=(
+  build-essential cmake ccache pkg-config git python3
+  libboost-graph-dev libeigen3-dev libyaml-cpp-dev
+  libcgal-dev libgmp-dev libmpfr-dev libopenmesh-dev
+  libtbb-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+[ "${1:-}" = "--no-build" ] && exit 0
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build_dir" -j"$jobs"
+echo "setup: built $build_dir/tools/rif/rif"

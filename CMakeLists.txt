@@ -21,6 +21,11 @@ if(RIF_CCACHE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string concatenation
+  # (GCC bug 105329); they drown real warnings.
+  add_compile_options(-Wno-restrict)
+endif()
 if(RIF_WERROR)
   add_compile_options(-Werror)
 endif()

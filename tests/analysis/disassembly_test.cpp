@@ -134,3 +134,24 @@ TEST(VoxelDisassembly, RandomPlansReplay) {
 
 }  // namespace
 }  // namespace rif
+
+namespace rif {
+namespace {
+
+TEST(VoxelDisassembly, GroupFreeOnlyAsAUnionLeavesAtOnce) {
+  const VoxelAssembly v = io::read_puz(test::source_path("tests/data/puzzles/combs.puz"));
+  ASSERT_EQ(v.part_count(), 3u);
+  const DisassemblyPlan plan = plan_disassembly(v, VoxelPlanOptions{10000});
+  ASSERT_EQ(plan.status, DisassemblyStatus::Disassembled);
+  ASSERT_FALSE(plan.moves.empty());
+  // First move: both combs (parts 1 and 2) out along +x, or the frame along -x.
+  const auto& first = plan.moves[0];
+  EXPECT_FALSE(first.distance);
+  EXPECT_TRUE((first.parts == std::vector<std::size_t>{1, 2} && first.direction == Direction::PosX) ||
+              (first.parts == std::vector<std::size_t>{0} && first.direction == Direction::NegX));
+  EXPECT_EQ(plan.states, 2u);  // the start, then the two combs on their own
+  EXPECT_EQ(test::check_voxel_plan(v, plan.moves), "");
+}
+
+}  // namespace
+}  // namespace rif

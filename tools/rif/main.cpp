@@ -119,8 +119,9 @@ int cmd_plugins(bool json) {
 
 int cmd_validate(const std::string& config_path, const std::vector<std::string>& overrides) {
   const rif::Registry registry = make_registry();
-  const rif::config::ExperimentConfig config = rif::config::load_experiment(config_path, overrides);
-  const rif::pipeline::Pipeline pipeline = rif::pipeline::Pipeline::build(config, registry);
+  const rif::pipeline::Prepared prepared = rif::pipeline::prepare(config_path, overrides, registry);
+  const rif::config::ExperimentConfig& config = prepared.config;
+  const rif::pipeline::Pipeline& pipeline = prepared.pipeline;
   std::cout << config_path << ": ok (" << config.designs.size() << " designs, " << pipeline.size() << " stages)\n";
   return kExitDone;
 }
@@ -137,8 +138,9 @@ struct RunFlags {
 
 int cmd_run(const RunFlags& flags) {
   const rif::Registry registry = make_registry();
-  const rif::config::ExperimentConfig config = rif::config::load_experiment(flags.config, flags.overrides);
-  rif::pipeline::Pipeline pipeline = rif::pipeline::Pipeline::build(config, registry);
+  rif::pipeline::Prepared prepared = rif::pipeline::prepare(flags.config, flags.overrides, registry);
+  const rif::config::ExperimentConfig& config = prepared.config;
+  rif::pipeline::Pipeline& pipeline = prepared.pipeline;
 
   // Nothing half-written: stages write into a staging folder beside OUT, which replaces OUT only
   // once every stage has finished.

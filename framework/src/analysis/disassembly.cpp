@@ -111,11 +111,15 @@ struct Gap {
   int cells;
 };
 
-// What one configuration allows, per direction: the finite gaps (nearest pairs on each line) and,
-// as bitset rows, which parts touch which in that direction (gap 0).
+// What one configuration allows, per direction d, as bitset rows of G(d): `touching` has i -> j
+// when i cannot move one cell along d without entering j (gap 0); `ahead` has i -> j whenever j
+// lies anywhere ahead of i (any finite gap). Minimal groups that can move one cell are closures
+// in `touching`; minimal groups that can leave to infinity are closures in `ahead` (a union of
+// groups can be free to leave even when each of them, alone, runs into the other).
 struct Mobility {
   std::array<std::vector<Gap>, 6> gaps;
-  std::array<BlockingGraphs, 6> touching;  // only touching[d] of G(d) is used; rows per part
+  std::array<BlockingGraphs, 6> touching;
+  std::array<BlockingGraphs, 6> ahead;
 };
 
 struct VoxelPlanner {
@@ -173,8 +177,10 @@ struct VoxelPlanner {
                      return a.behind == b.behind && a.ahead == b.ahead;
                    }), list.end());
         out.touching[index(d)] = BlockingGraphs(m);
+        out.ahead[index(d)] = BlockingGraphs(m);
         for (const Gap& g : list) {
           if (g.cells == 0) out.touching[index(d)].add_block(g.behind, g.ahead, d);
+          out.ahead[index(d)].add_block(g.behind, g.ahead, d);
         }
       }
     }
@@ -241,12 +247,31 @@ struct VoxelPlanner {
       if (++states > options.max_states) return {DisassemblyStatus::NotFound, {}};
       const std::vector<Vec3i> offsets = offsets_of(keys[cur]);
       mobility(parts, offsets, mob);
+      // Separations first: a group that can leave to infinity splits the problem in two.
       for (Direction d : kAllDirections) {
-        const BlockingGraphs& touching = mob.touching[index(d)];
         groups_tried.clear();
         for (std::size_t seed = 0; seed < m; ++seed) {
-          // The smallest group that must come along when `seed` moves one cell along d.
-          PartSet group = reachable(touching, d, seed);
+          PartSet group = reachable(mob.ahead[index(d)], d, seed);
+          if (group.count() == m) continue;
+          if (std::find(groups_tried.begin(), groups_tried.end(), group) != groups_tried.end()) continue;
+          groups_tried.push_back(group);
+          Result r = separate(parts, offsets, group, d);
+          if (r.status == DisassemblyStatus::NotFound) return r;
+          if (r.status == DisassemblyStatus::Disassembled) {
+            std::vector<DisassemblyMove> path;
+            for (std::size_t at = cur; at != 0; at = nodes[at].parent) path.push_back(nodes[at].move);
+            std::reverse(path.begin(), path.end());
+            path.insert(path.end(), r.moves.begin(), r.moves.end());
+            return {DisassemblyStatus::Disassembled, std::move(path)};
+          }
+        }
+      }
+      // Then partial moves: the smallest group that must come along when `seed` moves a cell,
+      // by every distance it can travel.
+      for (Direction d : kAllDirections) {
+        groups_tried.clear();
+        for (std::size_t seed = 0; seed < m; ++seed) {
+          PartSet group = reachable(mob.touching[index(d)], d, seed);
           if (group.count() == m) continue;
           if (std::find(groups_tried.begin(), groups_tried.end(), group) != groups_tried.end()) continue;
           groups_tried.push_back(group);
@@ -254,18 +279,7 @@ struct VoxelPlanner {
           for (const Gap& g : mob.gaps[index(d)]) {
             if (group.contains(g.behind) && !group.contains(g.ahead)) travel = std::min(travel, g.cells);
           }
-          if (travel == kFree) {
-            Result r = separate(parts, offsets, group, d);
-            if (r.status == DisassemblyStatus::NotFound) return r;
-            if (r.status == DisassemblyStatus::Disassembled) {
-              std::vector<DisassemblyMove> path;
-              for (std::size_t at = cur; at != 0; at = nodes[at].parent) path.push_back(nodes[at].move);
-              std::reverse(path.begin(), path.end());
-              path.insert(path.end(), r.moves.begin(), r.moves.end());
-              return {DisassemblyStatus::Disassembled, std::move(path)};
-            }
-            continue;
-          }
+          if (travel == kFree) continue;  // leaves to infinity: covered by the separations above
           for (int dist = 1; dist <= travel; ++dist) {
             std::vector<Vec3i> next = offsets;
             for (std::size_t i = group.first(); i < m; i = group.next(i)) next[i] += unit(d) * dist;

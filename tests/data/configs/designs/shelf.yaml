@@ -1,0 +1,2 @@
+# Placeholder design file for the config loader tests, which only check that it exists.
+cages: []

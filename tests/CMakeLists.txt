@@ -2,7 +2,8 @@
 # Shared fixtures (synthetic assemblies, puzzles) live in tests/support/ and tests/data/.
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(rif_test_support STATIC ${support_sources})
-target_include_directories(rif_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Tests include support/... and, for plugin tests, plugins/<kind>/<name>/<name>.hpp.
+target_include_directories(rif_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rif_test_support PRIVATE
   RIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RIF_BINARY_DIR="${PROJECT_BINARY_DIR}")
 target_link_libraries(rif_test_support PUBLIC rif_framework rif_plugins GTest::gtest)
@@ -20,7 +21,10 @@ foreach(dir IN LISTS test_dirs)
   endif()
   add_executable(rif_${name}_tests ${test_sources})
   target_link_libraries(rif_${name}_tests PRIVATE rif_test_support GTest::gtest_main Boost::graph)
+  # Test names are prefixed with their folder ("analysis.Interlocking.X") so that
+  # `ctest -R analysis` selects a module.
   gtest_discover_tests(rif_${name}_tests
+    TEST_PREFIX "${name}."
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "RIF_CLI=$<TARGET_FILE:rif>"
     DISCOVERY_TIMEOUT 60)

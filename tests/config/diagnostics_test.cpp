@@ -18,7 +18,7 @@ Diagnostic make(std::string file, int line, int column, std::string path, std::s
   return d;
 }
 
-TEST(configDiagnostic, FormatOmitsUnknownParts) {
+TEST(Diagnostic, FormatOmitsUnknownParts) {
   EXPECT_EQ(make("configs/chair.yaml", 14, 7, "pipeline[1] (cage_fitters.plane_grid)",
                  "options.min_thickness = -1, must be >= 0")
                 .format(),
@@ -28,7 +28,7 @@ TEST(configDiagnostic, FormatOmitsUnknownParts) {
   EXPECT_EQ(make("", 0, 0, "--set x=1", "m").format(), "--set x=1: m");
 }
 
-TEST(configDiagnostics, CollectsAndThrowsAll) {
+TEST(Diagnostics, CollectsAndThrowsAll) {
   Diagnostics diags;
   EXPECT_TRUE(diags.empty());
   EXPECT_NO_THROW(diags.throw_if_any());
@@ -46,7 +46,7 @@ TEST(configDiagnostics, CollectsAndThrowsAll) {
   }
 }
 
-TEST(configMarkOf, IsOneBasedAndUnknownForMissingNodes) {
+TEST(MarkOf, IsOneBasedAndUnknownForMissingNodes) {
   const YAML::Node doc = YAML::Load("a: 1\nb:\n  c: [x, y]\n");
   const SourceMark m = mark_of(doc["b"]["c"][1], "f.yaml");
   EXPECT_EQ(m.file, "f.yaml");

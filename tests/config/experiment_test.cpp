@@ -148,7 +148,7 @@ std::string joined(const std::vector<std::string>& lines) {
 
 // ---- tests ---------------------------------------------------------------------------------
 
-TEST(configExperiment, GoodConfigLoads) {
+TEST(Experiment, GoodConfigLoads) {
   const std::string file = fixture("good.yaml");
   const ExperimentConfig cfg = load_experiment(file);
   EXPECT_EQ(cfg.file, file);
@@ -191,7 +191,7 @@ TEST(configExperiment, GoodConfigLoads) {
   EXPECT_EQ(decomp.options.runs, 32);
 }
 
-TEST(configExperiment, MissingConfigFile) {
+TEST(Experiment, MissingConfigFile) {
   try {
     load_experiment("no/such/config.yaml");
     FAIL() << "expected ConfigError";
@@ -200,7 +200,7 @@ TEST(configExperiment, MissingConfigFile) {
   }
 }
 
-TEST(configExperiment, UnknownKeys) {
+TEST(Experiment, UnknownKeys) {
   const std::string f = fixture("bad_unknown_key.yaml");
   EXPECT_EQ(problems("bad_unknown_key.yaml"),
             (std::vector<std::string>{
@@ -214,7 +214,7 @@ TEST(configExperiment, UnknownKeys) {
             }));
 }
 
-TEST(configExperiment, WrongTypes) {
+TEST(Experiment, WrongTypes) {
   const std::string f = fixture("bad_wrong_type.yaml");
   EXPECT_EQ(problems("bad_wrong_type.yaml"),
             (std::vector<std::string>{
@@ -227,7 +227,7 @@ TEST(configExperiment, WrongTypes) {
             }));
 }
 
-TEST(configExperiment, OutOfRange) {
+TEST(Experiment, OutOfRange) {
   const std::string f = fixture("bad_out_of_range.yaml");
   EXPECT_EQ(problems("bad_out_of_range.yaml"),
             (std::vector<std::string>{
@@ -240,7 +240,7 @@ TEST(configExperiment, OutOfRange) {
             }));
 }
 
-TEST(configExperiment, MissingDesignFile) {
+TEST(Experiment, MissingDesignFile) {
   const std::string f = fixture("bad_missing_design.yaml");
   EXPECT_EQ(problems("bad_missing_design.yaml"),
             (std::vector<std::string>{
@@ -251,7 +251,7 @@ TEST(configExperiment, MissingDesignFile) {
             }));
 }
 
-TEST(configExperiment, UnknownPlugin) {
+TEST(Experiment, UnknownPlugin) {
   const std::string f = fixture("bad_unknown_plugin.yaml");
   EXPECT_EQ(problems("bad_unknown_plugin.yaml"),
             (std::vector<std::string>{
@@ -264,14 +264,14 @@ TEST(configExperiment, UnknownPlugin) {
             }));
 }
 
-TEST(configExperiment, YamlSyntaxError) {
+TEST(Experiment, YamlSyntaxError) {
   const std::string f = fixture("bad_syntax.yaml");
   const auto lines = problems("bad_syntax.yaml");
   ASSERT_EQ(lines.size(), 1u) << joined(lines);
   EXPECT_EQ(lines[0], f + ":5:3: YAML syntax error: illegal block entry");
 }
 
-TEST(configExperiment, DuplicateNamesAndIds) {
+TEST(Experiment, DuplicateNamesAndIds) {
   const std::string f = fixture("bad_duplicate_id.yaml");
   EXPECT_EQ(problems("bad_duplicate_id.yaml"),
             (std::vector<std::string>{
@@ -282,7 +282,7 @@ TEST(configExperiment, DuplicateNamesAndIds) {
             }));
 }
 
-TEST(configExperiment, StructuralErrors) {
+TEST(Experiment, StructuralErrors) {
   const std::string dir = rif::test::scratch_dir("experiment-structure");
   const std::string f = dir + "/structure.yaml";
   {
@@ -327,7 +327,7 @@ TEST(configExperiment, StructuralErrors) {
   }
 }
 
-TEST(configExperiment, EmptyFileAndMissingPipeline) {
+TEST(Experiment, EmptyFileAndMissingPipeline) {
   const std::string dir = rif::test::scratch_dir("experiment-empty");
   {
     std::ofstream(dir + "/empty.yaml") << "# nothing\n";
@@ -349,7 +349,7 @@ TEST(configExperiment, EmptyFileAndMissingPipeline) {
             dir + "/noname.yaml:1:1: name: missing required key\n" + dir + "/noname.yaml:1:1: pipeline: missing required key");
 }
 
-TEST(configExperiment, NeedsDesignsWhenNoneListed) {
+TEST(Experiment, NeedsDesignsWhenNoneListed) {
   const std::string dir = rif::test::scratch_dir("experiment-nodesigns");
   const std::string f = dir + "/x.yaml";
   std::ofstream(f) << "name: x\npipeline:\n  - { type: cage_fitters.plane_grid }\n";
@@ -362,7 +362,7 @@ TEST(configExperiment, NeedsDesignsWhenNoneListed) {
   }
 }
 
-TEST(configExperiment, OverrideGood) {
+TEST(Experiment, OverrideGood) {
   const std::string file = fixture("good.yaml");
   const ExperimentConfig cfg = load_experiment(file, {"pipeline.decomp.options.runs=64", "seed=11",
                                                       "pipeline.cages.options.min_thickness=3",
@@ -382,7 +382,7 @@ TEST(configExperiment, OverrideGood) {
   EXPECT_EQ(cfg.pipeline[2].options["folder"].as<std::string>(), "out_cages");  // options map created
 }
 
-TEST(configExperiment, OverrideBad) {
+TEST(Experiment, OverrideBad) {
   const std::string file = fixture("good.yaml");
   const Registry registry = test_registry();
   try {
@@ -416,7 +416,7 @@ TEST(configExperiment, OverrideBad) {
   }
 }
 
-TEST(configExperiment, NonThrowingLoaderCollects) {
+TEST(Experiment, NonThrowingLoaderCollects) {
   Diagnostics diags;
   const ExperimentConfig cfg = load_experiment(fixture("bad_duplicate_id.yaml"), {}, diags);
   EXPECT_EQ(diags.size(), 3u);

@@ -64,7 +64,7 @@ std::vector<std::string> load(const std::string& yaml) {
 
 const std::string P = "pipeline[1] (test.all_types): ";
 
-TEST(configSchema, AbsentOrNullOptionsGiveDefaults) {
+TEST(Schema, AbsentOrNullOptionsGiveDefaults) {
   Diagnostics diags;
   AllTypes out;
   all_types_schema().load(YAML::Node(), out, "x.yaml", "p", diags);
@@ -74,7 +74,7 @@ TEST(configSchema, AbsentOrNullOptionsGiveDefaults) {
   EXPECT_EQ(out.mode, "grid");
 }
 
-TEST(configSchema, ParsesEveryType) {
+TEST(Schema, ParsesEveryType) {
   AllTypes out;
   const auto errors = load(
       "flag: true\n"
@@ -106,34 +106,34 @@ TEST(configSchema, ParsesEveryType) {
   EXPECT_EQ(out.extra["any"][0].as<std::string>(), "thing");
 }
 
-TEST(configSchema, NotAMap) {
+TEST(Schema, NotAMap) {
   EXPECT_EQ(load("[1, 2]"),
             std::vector<std::string>{"x.yaml:1:1: " + P + "options = [1, 2], expected a map of test.all_types options"});
   EXPECT_EQ(load("3"), std::vector<std::string>{"x.yaml:1:1: " + P + "options = 3, expected a map of test.all_types options"});
 }
 
-TEST(configSchema, UnknownKeyWithSuggestion) {
+TEST(Schema, UnknownKeyWithSuggestion) {
   EXPECT_EQ(load("count: 1\ncuont: 2\n"),
             std::vector<std::string>{"x.yaml:2:1: " + P +
                                      "options.cuont: unknown option (did you mean 'count'?); known options: flag, "
                                      "count, big, seed, alpha, mode, tags, sizes, weights, up, forbid, extra"});
 }
 
-TEST(configSchema, UnknownKeyWithoutSuggestion) {
+TEST(Schema, UnknownKeyWithoutSuggestion) {
   EXPECT_EQ(load("  zebra_crossing: 1\n"),
             std::vector<std::string>{"x.yaml:1:3: " + P +
                                      "options.zebra_crossing: unknown option; known options: flag, count, big, seed, "
                                      "alpha, mode, tags, sizes, weights, up, forbid, extra"});
 }
 
-TEST(configSchema, EveryUnknownKeyIsReported) {
+TEST(Schema, EveryUnknownKeyIsReported) {
   const auto errors = load("flga: true\nmdoe: grid\nalpha: 0.5\n");
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("x.yaml:1:1: " + P + "options.flga: unknown option (did you mean 'flag'?)"), std::string::npos);
   EXPECT_NE(errors[1].find("x.yaml:2:1: " + P + "options.mdoe: unknown option (did you mean 'mode'?)"), std::string::npos);
 }
 
-TEST(configSchema, NoFieldsMeansNoneKnown) {
+TEST(Schema, NoFieldsMeansNoneKnown) {
   struct Empty {};
   Schema<Empty> s("test.empty options");
   Diagnostics diags;
@@ -143,11 +143,11 @@ TEST(configSchema, NoFieldsMeansNoneKnown) {
   EXPECT_EQ(diags.all()[0].format(), "f.yaml:1:1: p: options.x: unknown option; known options: (none)");
 }
 
-TEST(configSchema, DuplicateKey) {
+TEST(Schema, DuplicateKey) {
   EXPECT_EQ(load("count: 1\ncount: 2\n"), std::vector<std::string>{"x.yaml:2:1: " + P + "options.count: duplicate key"});
 }
 
-TEST(configSchema, WrongTypeNumber) {
+TEST(Schema, WrongTypeNumber) {
   EXPECT_EQ(load("alpha: abc"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.alpha = \"abc\", expected a number"});
   EXPECT_EQ(load("alpha: \"0.5\""),
             std::vector<std::string>{"x.yaml:1:8: " + P + "options.alpha = \"0.5\", expected a number"});
@@ -155,7 +155,7 @@ TEST(configSchema, WrongTypeNumber) {
   EXPECT_EQ(load("alpha: nan"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.alpha = \"nan\", expected a number"});
 }
 
-TEST(configSchema, WrongTypeInteger) {
+TEST(Schema, WrongTypeInteger) {
   EXPECT_EQ(load("count: 1.5"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.count = 1.5, expected an integer"});
   EXPECT_EQ(load("count: ten"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.count = \"ten\", expected an integer"});
   EXPECT_EQ(load("count: \"5\""), std::vector<std::string>{"x.yaml:1:8: " + P + "options.count = \"5\", expected an integer"});
@@ -173,33 +173,33 @@ TEST(configSchema, WrongTypeInteger) {
                                      "options.seed = 18446744073709551616, expected an integer in [0, 18446744073709551615]"});
 }
 
-TEST(configSchema, IntegersAcceptSigns) {
+TEST(Schema, IntegersAcceptSigns) {
   AllTypes out;
   EXPECT_TRUE(load("count: +7\nbig: -12\n", out).empty());
   EXPECT_EQ(out.count, 7);
   EXPECT_EQ(out.big, -12);
 }
 
-TEST(configSchema, WrongTypeBool) {
+TEST(Schema, WrongTypeBool) {
   EXPECT_EQ(load("flag: yes"), std::vector<std::string>{"x.yaml:1:7: " + P + "options.flag = \"yes\", expected true or false"});
   EXPECT_EQ(load("flag: 1"), std::vector<std::string>{"x.yaml:1:7: " + P + "options.flag = 1, expected true or false"});
   EXPECT_EQ(load("flag: \"true\""),
             std::vector<std::string>{"x.yaml:1:7: " + P + "options.flag = \"true\", expected true or false"});
 }
 
-TEST(configSchema, WrongTypeStringAndNull) {
+TEST(Schema, WrongTypeStringAndNull) {
   EXPECT_EQ(load("mode: [grid]"), std::vector<std::string>{"x.yaml:1:7: " + P + "options.mode = [grid], expected a string"});
   // An empty value is reported at its key: yaml-cpp would point at the next line.
   EXPECT_EQ(load("mode:\ncount: 1\n"), std::vector<std::string>{"x.yaml:1:1: " + P + "options.mode = null, expected a string"});
 }
 
-TEST(configSchema, WrongTypeDirection) {
+TEST(Schema, WrongTypeDirection) {
   EXPECT_EQ(load("up: north"),
             std::vector<std::string>{"x.yaml:1:5: " + P +
                                      "options.up = \"north\", expected a direction (+x, -x, +y, -y, +z, -z)"});
 }
 
-TEST(configSchema, WrongTypeList) {
+TEST(Schema, WrongTypeList) {
   EXPECT_EQ(load("sizes: 3"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.sizes = 3, expected a list of integers"});
   EXPECT_EQ(load("sizes: [1, x, 2.5]"),
             (std::vector<std::string>{"x.yaml:1:12: " + P + "options.sizes[1] = \"x\", expected an integer",
@@ -209,7 +209,7 @@ TEST(configSchema, WrongTypeList) {
                                      "options.forbid[1] = \"sideways\", expected a direction (+x, -x, +y, -y, +z, -z)"});
 }
 
-TEST(configSchema, OutOfRange) {
+TEST(Schema, OutOfRange) {
   EXPECT_EQ(load("count: -1"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.count = -1, must be >= 0"});
   EXPECT_EQ(load("count: 101"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.count = 101, must be <= 100"});
   EXPECT_EQ(load("alpha: 0"), std::vector<std::string>{"x.yaml:1:8: " + P + "options.alpha = 0, must be > 0"});
@@ -218,13 +218,13 @@ TEST(configSchema, OutOfRange) {
   EXPECT_EQ(load("sizes: [0]"), std::vector<std::string>{"x.yaml:1:9: " + P + "options.sizes[0] = 0, must be >= 1"});
 }
 
-TEST(configSchema, BoundsAreInclusiveOrExclusiveAsDeclared) {
+TEST(Schema, BoundsAreInclusiveOrExclusiveAsDeclared) {
   AllTypes out;
   EXPECT_TRUE(load("count: 0\nalpha: 0.999\n", out).empty());
   EXPECT_TRUE(load("count: 100\nalpha: 1e-9\n", out).empty());
 }
 
-TEST(configSchema, OneOf) {
+TEST(Schema, OneOf) {
   EXPECT_EQ(load("mode: mesh"), std::vector<std::string>{"x.yaml:1:7: " + P + "options.mode = \"mesh\", must be one of: grid, planes"});
   EXPECT_EQ(load("tags: [a, d]"), std::vector<std::string>{"x.yaml:1:11: " + P + "options.tags[1] = \"d\", must be one of: a, b, c"});
 }
@@ -246,7 +246,7 @@ const Schema<WithRequired>& required_schema() {
   return s;
 }
 
-TEST(configSchema, MissingRequiredIsReportedAtTheMap) {
+TEST(Schema, MissingRequiredIsReportedAtTheMap) {
   Diagnostics diags;
   WithRequired out;
   required_schema().load(YAML::Load("# comment\n  joints: [a]\n"), out, "x.yaml", "p", diags);
@@ -255,7 +255,7 @@ TEST(configSchema, MissingRequiredIsReportedAtTheMap) {
   EXPECT_EQ(diags.all()[1].format(), "x.yaml:2:3: p: options.runs: missing required option");
 }
 
-TEST(configSchema, MissingRequiredWithoutAnyMap) {
+TEST(Schema, MissingRequiredWithoutAnyMap) {
   Diagnostics diags;
   WithRequired out;
   required_schema().load(YAML::Node(), out, "x.yaml", "p", diags);
@@ -263,7 +263,7 @@ TEST(configSchema, MissingRequiredWithoutAnyMap) {
   EXPECT_EQ(diags.all()[0].format(), "x.yaml: p: options.file: missing required option");
 }
 
-TEST(configSchema, NonEmpty) {
+TEST(Schema, NonEmpty) {
   Diagnostics diags;
   WithRequired out;
   required_schema().load(YAML::Load("file: \"\"\nruns: 2\njoints: []\n"), out, "x.yaml", "p", diags);
@@ -272,7 +272,7 @@ TEST(configSchema, NonEmpty) {
   EXPECT_EQ(diags.all()[1].format(), "x.yaml:3:9: p: options.joints = [], must not be empty");
 }
 
-TEST(configSchema, AllDiagnosticsCollectedTogether) {
+TEST(Schema, AllDiagnosticsCollectedTogether) {
   AllTypes out;
   const auto errors = load(
       "flag: maybe\n"
@@ -298,14 +298,14 @@ TEST(configSchema, AllDiagnosticsCollectedTogether) {
   EXPECT_EQ(out.up, Direction::PosZ);
 }
 
-TEST(configSchema, LoadNeverThrows) {
+TEST(Schema, LoadNeverThrows) {
   AllTypes out;
   for (const char* doc : {"{[1]: 2}", "? [a, b]\n: c\n", "!!binary abc", "[[[]]]", "''"}) {
     EXPECT_NO_THROW(load(doc, out)) << doc;
   }
 }
 
-TEST(configSchema, KeyStyleForOtherMaps) {
+TEST(Schema, KeyStyleForOtherMaps) {
   struct Top {
     std::string name;
   };
@@ -324,7 +324,7 @@ TEST(configSchema, KeyStyleForOtherMaps) {
   EXPECT_EQ(diags.all()[0].format(), "e.yaml:1:1: expected a map of experiment settings, got [x]");
 }
 
-TEST(configSchema, DescribeListsDefaultsTypesAndConstraints) {
+TEST(Schema, DescribeListsDefaultsTypesAndConstraints) {
   const auto docs = all_types_schema().describe();
   ASSERT_EQ(docs.size(), 12u);
   const auto find = [&](const std::string& name) {
@@ -377,7 +377,7 @@ TEST(configSchema, DescribeListsDefaultsTypesAndConstraints) {
   EXPECT_EQ(req[1].constraints, "> 0");
 }
 
-TEST(configSchema, MisdeclaredConstraintsThrow) {
+TEST(Schema, MisdeclaredConstraintsThrow) {
   struct O {
     std::string s;
     int i = 0;
@@ -390,7 +390,7 @@ TEST(configSchema, MisdeclaredConstraintsThrow) {
   EXPECT_THROW(s.field("i", &O::i, ""), std::logic_error);  // duplicate name
 }
 
-TEST(configSchema, ClosestMatch) {
+TEST(Schema, ClosestMatch) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(closest_match("runz", {"alpha", "runs", "keep"}), "runs");
   EXPECT_EQ(closest_match("xyz", {"alpha", "runs"}), "");

@@ -145,7 +145,7 @@ std::vector<std::string> build_problems(const std::string& file) {
 
 // ---- build ---------------------------------------------------------------------------------
 
-TEST(pipelineBuild, NeedsMustBeProvidedByAnEarlierStage) {
+TEST(Build, NeedsMustBeProvidedByAnEarlierStage) {
   const std::string f = write_config("needs",
                                      "  - { id: fit, type: cage_fitters.probe, options: { needs: [designs], provides: [cages] } }\n"
                                      "  - { id: dec, type: decomposers.probe, options: { needs: [cages, joints_plan] } }\n"
@@ -157,7 +157,7 @@ TEST(pipelineBuild, NeedsMustBeProvidedByAnEarlierStage) {
             }));
 }
 
-TEST(pipelineBuild, LaterProvidersDoNotCount) {
+TEST(Build, LaterProvidersDoNotCount) {
   const std::string f = write_config("order",
                                      "  - { id: out, type: exporters.probe, options: { needs: [cages] } }\n"
                                      "  - { id: fit, type: cage_fitters.probe, options: { provides: [cages] } }\n");
@@ -165,7 +165,7 @@ TEST(pipelineBuild, LaterProvidersDoNotCount) {
                                    f + ":6:5: pipeline[0] (exporters.probe): needs 'cages', which no earlier stage provides"}));
 }
 
-TEST(pipelineBuild, DesignsComeFromTheConfig) {
+TEST(Build, DesignsComeFromTheConfig) {
   const std::string with = write_config("designs-yes", "  - { type: cage_fitters.probe, options: { needs: [designs] } }\n");
   EXPECT_TRUE(build_problems(with).empty());
   const std::string without =
@@ -175,7 +175,7 @@ TEST(pipelineBuild, DesignsComeFromTheConfig) {
                 without + ":4:5: pipeline[0] (cage_fitters.probe): needs 'designs', but the config lists no designs"}));
 }
 
-TEST(pipelineBuild, BadOptionsStillCountTheirProvidesWhenDefaultsWork) {
+TEST(Build, BadOptionsStillCountTheirProvidesWhenDefaultsWork) {
   // The probe with a bad option is re-made with defaults (which provide nothing), so the
   // exporter's need is still judged; the strict stage cannot be made even with defaults, so the
   // needs after it are not judged (no false alarm).
@@ -192,7 +192,7 @@ TEST(pipelineBuild, BadOptionsStillCountTheirProvidesWhenDefaultsWork) {
             }));
 }
 
-TEST(pipelineBuild, JointsAndConnectionsAreNotStages) {
+TEST(Build, JointsAndConnectionsAreNotStages) {
   const std::string f = write_config("kinds",
                                      "  - { type: joints.halved }\n"
                                      "  - { type: connections.recursive }\n");
@@ -205,7 +205,7 @@ TEST(pipelineBuild, JointsAndConnectionsAreNotStages) {
             }));
 }
 
-TEST(pipelineBuild, ValidateHookReports) {
+TEST(Build, ValidateHookReports) {
   const std::string f = write_config("validate",
                                      "  - type: interlocking.probe\n"
                                      "    options:\n"
@@ -217,7 +217,7 @@ TEST(pipelineBuild, ValidateHookReports) {
             }));
 }
 
-TEST(pipelineBuild, MissingOptionsOfAnAbsentMapPointAtTheStage) {
+TEST(Build, MissingOptionsOfAnAbsentMapPointAtTheStage) {
   const std::string f = write_config("strict", "  - { id: s, type: decomposers.strict }\n");
   EXPECT_EQ(build_problems(f), (std::vector<std::string>{
                                    f + ":6:5: pipeline[0] (decomposers.strict): options.file: missing required option"}));
@@ -225,7 +225,7 @@ TEST(pipelineBuild, MissingOptionsOfAnAbsentMapPointAtTheStage) {
 
 // ---- run -----------------------------------------------------------------------------------
 
-TEST(pipelineRun, RunsInOrderAndTimesEachStage) {
+TEST(Run, RunsInOrderAndTimesEachStage) {
   const std::string f = write_config("run",
                                      "  - { id: fit, type: cage_fitters.probe, options: { provides: [cages], sleep_ms: 30 } }\n"
                                      "  - { id: dec, type: decomposers.probe, options: { needs: [cages], provides: [parts] } }\n"
@@ -260,7 +260,7 @@ TEST(pipelineRun, RunsInOrderAndTimesEachStage) {
   EXPECT_EQ(ctx.seed(), 5u);
 }
 
-TEST(pipelineRun, NoSolutionPropagates) {
+TEST(Run, NoSolutionPropagates) {
   const std::string f = write_config("nosolution", "  - { type: decomposers.strict, options: { file: x } }\n");
   const Registry registry = test_registry();
   Prepared prepared = prepare(f, {}, registry);
@@ -277,7 +277,7 @@ config::ExperimentConfig config_with_seed(std::uint64_t seed) {
   return c;
 }
 
-TEST(pipelineContext, ArtifactsByType) {
+TEST(Context, ArtifactsByType) {
   Context ctx(config_with_seed(1));
   EXPECT_FALSE(ctx.has<Cages>());
   try {
@@ -304,7 +304,7 @@ std::vector<std::uint64_t> draw(const Context& ctx, const std::string& stream) {
   return out;
 }
 
-TEST(pipelineContext, RngIsDeterministicPerSeedAndStream) {
+TEST(Context, RngIsDeterministicPerSeedAndStream) {
   Context a(config_with_seed(42));
   Context b(config_with_seed(42));
   Context c(config_with_seed(43));
@@ -322,7 +322,7 @@ TEST(pipelineContext, RngIsDeterministicPerSeedAndStream) {
   EXPECT_EQ(draw(d, "decomp"), draw(c, "decomp"));
 }
 
-TEST(pipelineContext, WarningsAndDefaults) {
+TEST(Context, WarningsAndDefaults) {
   std::vector<std::string> seen;
   RunOptions opts;
   opts.on_warning = [&](std::string_view w) { seen.emplace_back(w); };

@@ -45,7 +45,7 @@ class Nothing : public Plugin {
   explicit Nothing(Options) {}
 };
 
-TEST(pluginKind, RoundTrips) {
+TEST(Kind, RoundTrips) {
   for (PluginKind k : kAllPluginKinds) EXPECT_EQ(parse_plugin_kind(to_string(k)), k);
   EXPECT_EQ(to_string(PluginKind::CageFitter), "cage_fitters");
   EXPECT_EQ(to_string(PluginKind::Decomposer), "decomposers");
@@ -56,7 +56,7 @@ TEST(pluginKind, RoundTrips) {
   EXPECT_FALSE(parse_plugin_kind("cage_fitter").has_value());
 }
 
-TEST(pluginRegistry, DuplicateRegistrationThrows) {
+TEST(Registry, DuplicateRegistrationThrows) {
   Registry r;
   r.add_plugin<Grid>(PluginKind::CageFitter, "plane_grid", "grid");
   try {
@@ -70,7 +70,7 @@ TEST(pluginRegistry, DuplicateRegistrationThrows) {
   EXPECT_EQ(r.size(), 2u);
 }
 
-TEST(pluginRegistry, RejectsMalformedNames) {
+TEST(Registry, RejectsMalformedNames) {
   Registry r;
   EXPECT_THROW(r.add_plugin<Nothing>(PluginKind::Joint, "", "x"), std::logic_error);
   EXPECT_THROW(r.add_plugin<Nothing>(PluginKind::Joint, "a.b", "x"), std::logic_error);
@@ -87,7 +87,7 @@ Registry sample() {
   return r;
 }
 
-TEST(pluginRegistry, FindAndList) {
+TEST(Registry, FindAndList) {
   const Registry r = sample();
   ASSERT_NE(r.find("cage_fitters.plane_grid"), nullptr);
   EXPECT_EQ(r.find("cage_fitters.plane_grid")->summary, "grid of planes");
@@ -103,7 +103,7 @@ TEST(pluginRegistry, FindAndList) {
   EXPECT_TRUE(r.list(PluginKind::Joint).empty());
 }
 
-TEST(pluginRegistry, UnknownNameListsTheKnownOnes) {
+TEST(Registry, UnknownNameListsTheKnownOnes) {
   const Registry r = sample();
   EXPECT_EQ(r.unknown_message("cage_fitters.foo"),
             "unknown plugin 'cage_fitters.foo'; known cage_fitters plugins: cage_fitters.plane_grid, cage_fitters.yaml");
@@ -124,7 +124,7 @@ TEST(pluginRegistry, UnknownNameListsTheKnownOnes) {
   EXPECT_EQ(r.get("exporters.meshes").name, "meshes");
 }
 
-TEST(pluginRegistry, DescribeListsOptionsWithDefaults) {
+TEST(Registry, DescribeListsOptionsWithDefaults) {
   const Registry r = sample();
   const auto& options = r.get("cage_fitters.plane_grid").options;
   ASSERT_EQ(options.size(), 4u);
@@ -144,7 +144,7 @@ TEST(pluginRegistry, DescribeListsOptionsWithDefaults) {
   EXPECT_TRUE(r.get("exporters.meshes").options.empty());
 }
 
-TEST(pluginRegistry, CreateParsesOptions) {
+TEST(Registry, CreateParsesOptions) {
   const Registry r = sample();
   const PluginInfo& info = r.get("cage_fitters.plane_grid");
   config::Diagnostics diags;

@@ -1,0 +1,3 @@
+units: ft
+cages:
+  - { name: a, box: [[0, 0, 0], [10, 10, 10]] }

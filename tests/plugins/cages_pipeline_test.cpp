@@ -57,7 +57,7 @@ TEST(CagesPipeline, BothPluginsAreRegisteredWithOptions) {
   EXPECT_EQ(fitter->options[0].type, "bool");
   EXPECT_EQ(fitter->options[0].default_value, "true");
   EXPECT_FALSE(fitter->options[0].doc.empty());
-  ASSERT_EQ(exporter->options.size(), 3u);
+  ASSERT_EQ(exporter->options.size(), 5u);
   EXPECT_EQ(exporter->options[1].name, "obj_faces");
   EXPECT_EQ(exporter->options[1].constraints, "one of: quads, triangles");
 }

@@ -1,5 +1,6 @@
 // exporters.cages: the YAML parses and reads back as the same cages, the OBJ has one object of
-// 8 vertices per cage, odd labels survive, and files are replaced atomically.
+// 8 vertices per cage, semantics.yaml parses and says what the cages' semantics are, odd labels
+// survive, and files are replaced atomically.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "plugins/exporters/cages/cages.hpp"
 #include "rif/config/experiment.hpp"
 #include "rif/model/cages.hpp"
+#include "rif/model/semantics.hpp"
 #include "rif/pipeline/context.hpp"
 #include "support/paths.hpp"
 
@@ -25,6 +27,7 @@ using plugins::cage_fitters::read_cage_file;
 using plugins::cage_fitters::YamlCageFitter;
 using plugins::exporters::cages_obj;
 using plugins::exporters::cages_yaml;
+using plugins::exporters::semantics_yaml;
 using plugins::exporters::CagesExporter;
 using plugins::exporters::write_file_atomically;
 
@@ -105,7 +108,7 @@ TEST(CagesExporter, WritesParseableYamlWithContacts) {
     if (e.is_regular_file()) ++files;
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
   }
-  EXPECT_EQ(files, 2u);
+  EXPECT_EQ(files, 3u);  // cages.yaml, cages.obj, semantics.yaml
 }
 
 TEST(CagesExporter, YamlReadsBackAsTheSameCages) {
@@ -205,6 +208,123 @@ TEST(CagesExporter, OptionsLeaveOutObjAndContacts) {
   EXPECT_TRUE(fs::exists(out + "/designs/tiny/cages.yaml"));
   EXPECT_FALSE(fs::exists(out + "/designs/tiny/cages.obj"));
   EXPECT_FALSE(YAML::LoadFile(out + "/designs/tiny/cages.yaml")["contacts"]);
+}
+
+std::vector<std::string> strings(const YAML::Node& list) {
+  std::vector<std::string> out;
+  for (const auto& n : list) out.push_back(n.as<std::string>());
+  return out;
+}
+
+TEST(CagesExporter, WritesTheChairsSemantics) {
+  config::Diagnostics diags;
+  const DesignCages chair = read_cage_file(test::source_path("configs/cages/chair.yaml"), "chair", {}, diags);
+  ASSERT_TRUE(diags.empty()) << diags.format();
+  const std::string out = export_set(CageSet{{chair}}, {}, "export-semantics");
+  const YAML::Node doc = YAML::LoadFile(out + "/designs/chair/semantics.yaml");
+  EXPECT_EQ(doc["format"].as<std::string>(), "rif-semantics/1");
+  EXPECT_EQ(doc["design"].as<std::string>(), "chair");
+  EXPECT_EQ(doc["units"].as<std::string>(), "mm");
+  EXPECT_EQ(doc["tolerance"].as<double>(), 0.0);
+
+  // Contacts as in cages.yaml, each with the planes on which its two cages are flush.
+  ASSERT_EQ(doc["contacts"].size(), 12u);
+  const YAML::Node first = doc["contacts"][0];
+  EXPECT_EQ(first["a"].as<std::string>(), "side_left");
+  EXPECT_EQ(first["b"].as<std::string>(), "seat");
+  EXPECT_EQ(first["normal"].as<std::string>(), "+z");
+  EXPECT_EQ(first["rectangle"][1][1].as<double>(), 400.0);
+  ASSERT_EQ(first["flush"].size(), 3u);
+  EXPECT_EQ(first["flush"][0]["normal"].as<std::string>(), "-x");
+  EXPECT_EQ(first["flush"][0]["at"].as<double>(), 0.0);
+  EXPECT_EQ(first["flush"][2]["normal"].as<std::string>(), "+y");
+  EXPECT_EQ(first["flush"][2]["at"].as<double>(), 400.0);
+
+  // The left-right mirror, swapping the side panels, and the group it makes.
+  ASSERT_EQ(doc["symmetries"].size(), 1u);
+  const YAML::Node mirror = doc["symmetries"][0];
+  EXPECT_EQ(mirror["kind"].as<std::string>(), "mirror");
+  EXPECT_EQ(mirror["axis"].as<std::string>(), "x");
+  EXPECT_EQ(mirror["at"].as<double>(), 200.0);
+  ASSERT_EQ(mirror["swaps"].size(), 1u);
+  EXPECT_EQ(strings(mirror["swaps"][0]), (std::vector<std::string>{"side_left", "side_right"}));
+  ASSERT_EQ(doc["symmetry_groups"].size(), 1u);
+  const YAML::Node group = doc["symmetry_groups"][0];
+  EXPECT_EQ(strings(group["cages"]), (std::vector<std::string>{"side_left", "side_right"}));
+  ASSERT_EQ(group["by"].size(), 1u);
+  EXPECT_EQ(group["by"][0]["kind"].as<std::string>(), "mirror");
+  EXPECT_EQ(group["by"][0]["axis"].as<std::string>(), "x");
+  EXPECT_EQ(group["by"][0]["at"].as<double>(), 200.0);
+
+  // The alignments, in plane order: the first is the chair's left outer plane.
+  ASSERT_EQ(doc["alignments"].size(), 10u);
+  EXPECT_EQ(doc["alignments"][0]["normal"].as<std::string>(), "-x");
+  EXPECT_EQ(doc["alignments"][0]["at"].as<double>(), 0.0);
+  EXPECT_EQ(strings(doc["alignments"][0]["cages"]),
+            (std::vector<std::string>{"side_left", "seat", "back_lower", "back_upper"}));
+
+  // The file is exactly what the functions give for these cages.
+  EXPECT_EQ(slurp(out + "/designs/chair/semantics.yaml"), semantics_yaml(chair, compute_semantics(chair), 0));
+}
+
+TEST(CagesExporter, SemanticsFileHandlesEmptyListsHalfPlanesAndTurns) {
+  // Two 1 um boards: the mirror x = 0.0015 mm sits between micrometres; nothing aligns.
+  const DesignCages thin = make_design_cages(
+      "thin", {{CageId{}, "a", {{0, 0, 0}, {1, 10, 10}}}, {CageId{}, "b", {{2, 0, 0}, {3, 10, 10}}}});
+  const YAML::Node t = YAML::Load(semantics_yaml(thin, compute_semantics(thin), 0));
+  EXPECT_EQ(t["contacts"].size(), 0u);
+  EXPECT_TRUE(t["contacts"].IsSequence());
+  EXPECT_EQ(t["symmetries"][0]["at"].as<std::string>(), "0.0015");
+  EXPECT_EQ(strings(t["symmetry_groups"][0]["cages"]), (std::vector<std::string>{"a", "b"}));
+  EXPECT_TRUE(t["alignments"].IsSequence());
+
+  // A pinwheel has the half-turn only (z mirror aside), written with the line it turns about.
+  const DesignCages pinwheel = make_design_cages(
+      "pinwheel", {{CageId{}, "p", {{0, 0, 0}, {30'000, 10'000, 10'000}}},
+                   {CageId{}, "q", {{30'000, 0, 0}, {40'000, 30'000, 10'000}}},
+                   {CageId{}, "r", {{10'000, 30'000, 0}, {40'000, 40'000, 10'000}}},
+                   {CageId{}, "s", {{0, 10'000, 0}, {10'000, 40'000, 10'000}}}});
+  const YAML::Node p = YAML::Load(semantics_yaml(pinwheel, compute_semantics(pinwheel), 0));
+  ASSERT_EQ(p["symmetries"].size(), 2u);
+  EXPECT_EQ(p["symmetries"][0]["axis"].as<std::string>(), "z");
+  EXPECT_EQ(p["symmetries"][1]["kind"].as<std::string>(), "half_turn");
+  EXPECT_EQ(p["symmetries"][1]["through"][0].as<double>(), 20.0);
+  EXPECT_EQ(p["symmetries"][1]["through"][1].as<double>(), 20.0);
+  ASSERT_EQ(p["symmetries"][1]["swaps"].size(), 2u);
+  EXPECT_EQ(strings(p["symmetries"][1]["swaps"][0]), (std::vector<std::string>{"p", "r"}));
+  ASSERT_EQ(p["symmetry_groups"].size(), 2u);
+  EXPECT_EQ(p["symmetry_groups"][1]["by"][0]["kind"].as<std::string>(), "half_turn");
+}
+
+TEST(CagesExporter, SemanticsOptionAndTolerance) {
+  CagesExporter::Options off;
+  off.semantics = false;
+  const std::string out = export_set(CageSet{{tiny()}}, off, "export-no-semantics");
+  EXPECT_TRUE(fs::exists(out + "/designs/tiny/cages.yaml"));
+  EXPECT_FALSE(fs::exists(out + "/designs/tiny/semantics.yaml"));
+
+  // Two boards 0.5 mm from mirror images of each other: a pair only within the tolerance.
+  const DesignCages nearly = make_design_cages(
+      "nearly", {{CageId{}, "l", {{0, 0, 0}, {20'000, 100'000, 100'000}}},
+                 {CageId{}, "m", {{20'000, 0, 0}, {80'000, 100'000, 20'000}}},
+                 {CageId{}, "r", {{80'000, 0, 0}, {100'000, 100'000, 99'500}}}});
+  const std::string exact = export_set(CageSet{{nearly}}, {}, "export-semantics-exact");
+  EXPECT_EQ(YAML::LoadFile(exact + "/designs/nearly/semantics.yaml")["symmetry_groups"].size(), 0u);
+  CagesExporter::Options loose;
+  loose.semantics_tolerance = 0.5;
+  const std::string near = export_set(CageSet{{nearly}}, loose, "export-semantics-loose");
+  const YAML::Node doc = YAML::LoadFile(near + "/designs/nearly/semantics.yaml");
+  EXPECT_EQ(doc["tolerance"].as<double>(), 0.5);
+  ASSERT_EQ(doc["symmetry_groups"].size(), 1u);
+  EXPECT_EQ(strings(doc["symmetry_groups"][0]["cages"]), (std::vector<std::string>{"l", "r"}));
+
+  // The tolerance is range-checked like every option.
+  const YAML::Node bad = YAML::Load("{ semantics: false, semantics_tolerance: -1 }");
+  config::Diagnostics diags;
+  CagesExporter::Options parsed;
+  CagesExporter::schema().load(bad, parsed, "x.yaml", "options", diags);
+  EXPECT_EQ(diags.size(), 1u) << diags.format();
+  EXPECT_NE(diags.format().find("semantics_tolerance"), std::string::npos) << diags.format();
 }
 
 TEST(CagesExporter, AtomicWriteReplacesAndCleansUp) {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rif/model/semantics.hpp"
 #include "rif/plugin/registry.hpp"
 
 namespace rif::plugins::exporters {
@@ -106,6 +108,117 @@ std::string cages_yaml(const DesignCages& design, bool with_contacts) {
   return out;
 }
 
+std::string semantics_yaml(const DesignCages& design, const DesignSemantics& semantics, Length tolerance) {
+  const auto label = [&](CageId id) { return yaml_scalar(design.cage(id).label); };
+  const auto labels = [&](const std::vector<CageId>& ids) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < ids.size(); ++i) out += (i ? ", " : "") + label(ids[i]);
+    return out + "]";
+  };
+  const auto plane = [](const FacePlane& p) {
+    return "normal: " + std::string(to_string(p.normal)) + ", at: " + format_mm(p.coordinate);
+  };
+  // The fields that say where a symmetry is; written again inside each group's `by:` so that a
+  // group reads on its own without cross-references.
+  const auto where = [](const Symmetry& s) {
+    std::string out = "kind: " + std::string(to_string(s.kind));
+    if (s.kind == SymmetryKind::Mirror) {
+      out += ", axis: ";
+      out += s.axis == 0 ? "x" : (s.axis == 1 ? "y" : "z");
+      out += ", at: " + format_half_mm(s.twice_centre[s.axis]);
+    } else {
+      out += ", axis: z, through: [" + format_half_mm(s.twice_centre.x) + ", " + format_half_mm(s.twice_centre.y) + "]";
+    }
+    return out;
+  };
+
+  std::string out;
+  out += "# Geometric semantics of design '" + design.design + "' (paper section 3, Fig. 5), written by rif\n";
+  out += "# (exporters.cages) from the cages in cages.yaml beside this file. Lengths in mm, z up.\n";
+  out += "format: rif-semantics/1\n";
+  out += "design: " + yaml_scalar(design.design) + "\n";
+  out += "units: mm\n";
+  out += "tolerance: " + format_mm(tolerance) + "   # boxes and face planes matched within this\n";
+
+  // Flush contacts are a subsequence of the contacts in the same (a, b) order, so one pass pairs
+  // them up.
+  std::vector<const FlushContact*> flush_of(semantics.contacts.size(), nullptr);
+  std::size_t next_flush = 0;
+  for (std::size_t k = 0; k < semantics.contacts.size() && next_flush < semantics.flush_contacts.size(); ++k) {
+    const FlushContact& f = semantics.flush_contacts[next_flush];
+    if (semantics.contacts[k].a == f.a && semantics.contacts[k].b == f.b) {
+      flush_of[k] = &f;
+      ++next_flush;
+    }
+  }
+  if (semantics.contacts.empty()) {
+    out += "contacts: []\n";
+  } else {
+    out += "contacts:   # normal points from a to b; flush: planes on which both cages have a face\n";
+    for (std::size_t k = 0; k < semantics.contacts.size(); ++k) {
+      const CageContact& c = semantics.contacts[k];
+      out += "  - { a: " + label(c.a) + ", b: " + label(c.b) + ", normal: " + std::string(to_string(c.normal)) +
+             ", rectangle: " + format_mm(c.rectangle);
+      if (flush_of[k] != nullptr) {
+        out += ", flush: [";
+        for (std::size_t i = 0; i < flush_of[k]->planes.size(); ++i) {
+          out += (i ? ", { " : "{ ") + plane(flush_of[k]->planes[i]) + " }";
+        }
+        out += "]";
+      }
+      out += " }\n";
+    }
+  }
+
+  if (semantics.symmetries.empty()) {
+    out += "symmetries: []\n";
+  } else {
+    out += "symmetries:   # maps of the cage set onto itself; swaps: the cages it exchanges\n";
+    for (const Symmetry& s : semantics.symmetries) {
+      // The permutation's cycles, each from its smallest cage: for a mirror or a half-turn these
+      // are pairs, but a tolerant matching is only known to be a permutation.
+      std::vector<char> done(s.image.size(), 0);
+      std::string swaps = "[";
+      bool first = true;
+      for (std::size_t i = 0; i < s.image.size(); ++i) {
+        if (done[i] || s.image[i].value == i) continue;
+        std::vector<CageId> cycle;
+        for (std::size_t j = i; !done[j]; j = s.image[j].value) {
+          done[j] = 1;
+          cycle.push_back(CageId(static_cast<CageId::value_type>(j)));
+        }
+        swaps += (first ? "" : ", ") + labels(cycle);
+        first = false;
+      }
+      swaps += "]";
+      out += "  - { " + where(s) + ", swaps: " + swaps + " }\n";
+    }
+  }
+
+  if (semantics.groups.empty()) {
+    out += "symmetry_groups: []\n";
+  } else {
+    out += "symmetry_groups:   # cages that are images of one another; by: the symmetries that make the group\n";
+    for (const SymmetryGroup& g : semantics.groups) {
+      out += "  - { cages: " + labels(g.cages) + ", by: [";
+      for (std::size_t i = 0; i < g.symmetries.size(); ++i) {
+        out += (i ? ", { " : "{ ") + where(semantics.symmetries.at(g.symmetries[i])) + " }";
+      }
+      out += "] }\n";
+    }
+  }
+
+  if (semantics.alignments.empty()) {
+    out += "alignments: []\n";
+  } else {
+    out += "alignments:   # faces on one plane of cages that do not all touch; normal: the faces' outward normal\n";
+    for (const Alignment& a : semantics.alignments) {
+      out += "  - { " + plane(a.plane) + ", cages: " + labels(a.cages) + " }\n";
+    }
+  }
+  return out;
+}
+
 std::string cages_obj(const DesignCages& design, bool triangles) {
   // Corner i of a box has x from bit 0, y from bit 1, z from bit 2 (0: min, 1: max). Each face
   // lists its corners counter-clockwise seen from outside, so normals point out.
@@ -179,6 +292,12 @@ const config::Schema<CagesExporter::Options>& CagesExporter::schema() {
     s.field("obj", &Options::obj, "also write designs/<name>/cages.obj");
     s.field("obj_faces", &Options::obj_faces, "how box faces are written in the OBJ").one_of({"quads", "triangles"});
     s.field("contacts", &Options::contacts, "list the contacts in designs/<name>/cages.yaml");
+    s.field("semantics", &Options::semantics,
+            "also write designs/<name>/semantics.yaml: contacts, symmetry groups, alignments");
+    s.field("semantics_tolerance", &Options::semantics_tolerance,
+            "match mirrored boxes and co-planar faces within this (mm); 0: exactly")
+        .ge(0)
+        .le(1000);
     return s;
   }();
   return schema;
@@ -196,8 +315,20 @@ void CagesExporter::run(pipeline::Context& ctx) {
     if (options_.obj) {
       write_file_atomically((folder / "cages.obj").string(), cages_obj(design, options_.obj_faces == "triangles"));
     }
-    ctx.info("exporters.cages: " + design.design + ": wrote designs/" + design.design + "/cages.yaml" +
-             (options_.obj ? " and cages.obj" : ""));
+    if (options_.semantics) {
+      // Computed here from the cages rather than read from a "semantics" artifact: the file
+      // describes the cages written beside it, whichever stage (if any) computed semantics.
+      const Length tolerance = std::llround(options_.semantics_tolerance * static_cast<double>(kUnitsPerMm));
+      SemanticsOptions semantics_options;
+      semantics_options.tolerance = tolerance;
+      semantics_options.alignment_tolerance = tolerance;
+      write_file_atomically((folder / "semantics.yaml").string(),
+                            semantics_yaml(design, compute_semantics(design, semantics_options), tolerance));
+    }
+    std::string written = "cages.yaml";
+    if (options_.obj) written += options_.semantics ? ", cages.obj" : " and cages.obj";
+    if (options_.semantics) written += " and semantics.yaml";
+    ctx.info("exporters.cages: " + design.design + ": wrote designs/" + design.design + "/" + written);
   }
 }
 
@@ -207,7 +338,8 @@ namespace rif::plugins {
 
 void register_exporters_cages(Registry& registry) {
   registry.add_plugin<exporters::CagesExporter>(PluginKind::Exporter, "cages",
-                                                "writes each design's cages as YAML (with contacts) and OBJ, in mm");
+                                                "writes each design's cages as YAML (with contacts) and OBJ, and their "
+                                                "semantics as YAML, in mm");
 }
 
 }  // namespace rif::plugins

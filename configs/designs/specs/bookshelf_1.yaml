@@ -1,0 +1,16 @@
+# Bookshelf 1 of 4 (paper Figs. 11, 17; Table 1: 8 parts each, 8 common parts): the four
+# bookshelves rearrange the same eight boards (300 deep, 20 thick): two long boards L (980),
+# four medium boards M (480) and two short boards S (300).
+# Tall and narrow: L sides, four M shelves, two S dividers. 520 x 300 x 980.
+name: bookshelf_1
+units: mm
+description: tall two-column bookshelf, 520 x 300 x 980
+boards:
+  - { name: L1_side_left,  box: [[0, 0, 0], [20, 300, 980]] }
+  - { name: L2_side_right, box: [[500, 0, 0], [520, 300, 980]] }
+  - { name: M1_shelf_bottom, box: [[20, 0, 0], [500, 300, 20]] }
+  - { name: M2_shelf_low,    box: [[20, 0, 320], [500, 300, 340]] }
+  - { name: M3_shelf_high,   box: [[20, 0, 640], [500, 300, 660]] }
+  - { name: M4_shelf_top,    box: [[20, 0, 960], [500, 300, 980]] }
+  - { name: S1_divider_low,  box: [[250, 0, 20], [270, 300, 320]] }
+  - { name: S2_divider_mid,  box: [[250, 0, 340], [270, 300, 640]] }

@@ -1,0 +1,18 @@
+# Office box 3 of 3 (paper Figs. 16, 18; Table 1: 10 parts). Shares its parts with office_box_1
+# and office_box_2. Open-back two-cell box 400 x 300 x 300 (A bottom and top, S ends, D divider,
+# H shelves) carrying a monitor riser: X1 and X2 as its feet and
+# a 400 x 200 shelf R (box 3 only). 441 high.
+name: office_box_3
+units: mm
+description: open two-column box with a riser shelf on top, 400 x 300 x 441
+boards:
+  - { name: A1_bottom, box: [[0, 0, 0], [400, 300, 18]] }
+  - { name: S1_end_left,  box: [[0, 0, 18], [18, 300, 282]] }
+  - { name: S2_end_right, box: [[382, 0, 18], [400, 300, 282]] }
+  - { name: D_divider,    box: [[191, 0, 18], [209, 300, 282]] }
+  - { name: H1_shelf_left,  box: [[18, 0, 141], [191, 300, 159]] }
+  - { name: H2_shelf_right, box: [[209, 0, 141], [382, 300, 159]] }
+  - { name: A2_top,    box: [[0, 0, 282], [400, 300, 300]] }
+  - { name: X1_riser_left,  box: [[0, 0, 300], [18, 300, 423]] }
+  - { name: X2_riser_right, box: [[382, 0, 300], [400, 300, 423]] }
+  - { name: R_riser_shelf, box: [[0, 0, 423], [400, 200, 441]] }

@@ -32,6 +32,8 @@ fi
 
 [ "${1:-}" = "--no-build" ] && exit 0
 
+# ccache keys on paths below CCACHE_BASEDIR relatively, so clones in other folders (CI) share hits.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build_dir" -j"$jobs"
 echo "setup: built $build_dir/tools/rif/rif"

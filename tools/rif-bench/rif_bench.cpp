@@ -63,7 +63,7 @@ void BM_FurnitureDisassembly(benchmark::State& state) {
   const rif::Assembly a = rif::synthetic::random_joint_grid(static_cast<std::size_t>(state.range(0)), 3);
   for (auto _ : state) benchmark::DoNotOptimize(rif::plan_disassembly(a));
 }
-BENCHMARK(BM_FurnitureDisassembly)->Arg(20)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FurnitureDisassembly)->Arg(20)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 // Multi-step voxel planning: a frame with drawers that each need two moves (parts = arg).
 void BM_VoxelDisassembly(benchmark::State& state) {

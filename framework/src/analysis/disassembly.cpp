@@ -1,6 +1,7 @@
 #include "rif/analysis/disassembly.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <deque>
 #include <limits>
@@ -44,22 +45,40 @@ BlockingGraphs removal_graphs(const Assembly& assembly) {
   return g;
 }
 
-// Parts reachable from `start` in G(d) without leaving `within`.
-PartSet closure_within(const BlockingGraphs& g, Direction d, std::size_t start, const PartSet& within) {
-  PartSet visited(g.part_count());
+// Whether a's row of G(d) meets `set`, without materialising the row.
+bool row_meets(const BlockingGraphs& g, Direction d, std::size_t a, const PartSet& set) {
+  const PartSet::Word* row = g.row(d, a);
+  const PartSet::Word* w = set.words();
+  for (std::size_t i = 0; i < g.words_per_row(); ++i) {
+    if (row[i] & w[i]) return true;
+  }
+  return false;
+}
+
+// Parts reachable from `start` in G(d) without leaving `within`, into `visited` (resized by the
+// caller to the part count). Word operations on reused buffers: this runs once per part and
+// direction at every step that needs a group, so it must not allocate.
+void closure_within(const BlockingGraphs& g, Direction d, std::size_t start, const PartSet& within,
+                    PartSet& visited, std::vector<std::size_t>& stack) {
+  const std::size_t wc = g.words_per_row();
+  PartSet::Word* v = visited.words();
+  std::fill(v, v + wc, PartSet::Word{0});
   visited.insert(start);
-  std::vector<std::size_t> stack{start};
+  stack.assign(1, start);
+  const PartSet::Word* in = within.words();
   while (!stack.empty()) {
     const std::size_t u = stack.back();
     stack.pop_back();
-    PartSet next = g.successors(d, u) & within;
-    next -= visited;
-    for (std::size_t v = next.first(); v < g.part_count(); v = next.next(v)) {
-      visited.insert(v);
-      stack.push_back(v);
+    const PartSet::Word* row = g.row(d, u);
+    for (std::size_t w = 0; w < wc; ++w) {
+      PartSet::Word fresh = row[w] & in[w] & ~v[w];
+      v[w] |= fresh;
+      while (fresh != 0) {
+        stack.push_back(w * 64 + static_cast<std::size_t>(std::countr_zero(fresh)));
+        fresh &= fresh - 1;
+      }
     }
   }
-  return visited;
 }
 
 }  // namespace
@@ -73,15 +92,32 @@ DisassemblyPlan plan_disassembly(const Assembly& assembly) {
   // Removing a group never adds an obstacle, so whatever is removable now stays removable after
   // other removals: greedily taking out the smallest removable group cannot lose a solution.
   while (remaining.count() > 1) {
+    // A single part with nothing of the rest in its way is the common case; finding one costs a
+    // row test, while group closures below cost a search per part and direction.
+    std::optional<std::pair<std::size_t, Direction>> single;
+    for (std::size_t i = remaining.first(); i < n && !single; i = remaining.next(i)) {
+      for (Direction d : kAllDirections) {
+        if (!row_meets(g, d, i, remaining)) {
+          single.emplace(i, d);
+          break;
+        }
+      }
+    }
+    if (single) {
+      plan.moves.push_back({{single->first}, single->second, std::nullopt});
+      remaining.erase(single->first);
+      ++plan.states;
+      continue;
+    }
     std::optional<std::pair<PartSet, Direction>> best;
+    PartSet group(n);
+    std::vector<std::size_t> stack;
     for (std::size_t i = remaining.first(); i < n; i = remaining.next(i)) {
       for (Direction d : kAllDirections) {
-        PartSet group = closure_within(g, d, i, remaining);
+        closure_within(g, d, i, remaining, group, stack);
         if (group == remaining) continue;
-        if (!best || group.count() < best->first.count()) best.emplace(std::move(group), d);
-        if (best->first.count() == 1) break;
+        if (!best || group.count() < best->first.count()) best.emplace(group, d);
       }
-      if (best && best->first.count() == 1) break;
     }
     if (!best) {
       plan.status = DisassemblyStatus::Deadlocked;

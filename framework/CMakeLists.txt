@@ -12,4 +12,7 @@ add_library(rif_framework STATIC ${sources})
 target_include_directories(rif_framework PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rif_framework
   PUBLIC yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen
-  PRIVATE Boost::graph TBB::tbb spdlog::spdlog)
+  PRIVATE Boost::graph TBB::tbb spdlog::spdlog
+    # Mesh input (src/io/mesh.cpp) and mesh queries (src/geometry/mesh_query_cgal.cpp), the only
+    # users; neither shows in a public header.
+    OpenMeshCore CGAL::CGAL)

@@ -40,7 +40,7 @@ std::string slurp(const std::string& path) {
 
 const std::string kMeshMessage =
     "design 'lamp' is given as a mesh; cage_fitters.yaml reads only designs given as cages: (boxes in YAML), and "
-    "a mesh needs a mesh cage fitter, which is not available yet";
+    "a mesh needs a mesh cage fitter (cage_fitters.plane_grid or cage_fitters.voxel)";
 const std::string kOverlapMessage =
     ":4:5: cages[2] (c): overlaps cages[1] (b) in [[15, 5, 5], [20, 10, 10]] mm; cages may touch but not overlap";
 

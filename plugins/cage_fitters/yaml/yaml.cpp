@@ -451,7 +451,7 @@ std::string join_piece(const DesignCages& design, const std::vector<CageId>& pie
 std::string mesh_message(const config::DesignInput& d) {
   return "design '" + d.name +
          "' is given as a mesh; cage_fitters.yaml reads only designs given as cages: (boxes in YAML), and a "
-         "mesh needs a mesh cage fitter, which is not available yet";
+         "mesh needs a mesh cage fitter (cage_fitters.plane_grid or cage_fitters.voxel)";
 }
 
 }  // namespace

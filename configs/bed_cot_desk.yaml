@@ -1,0 +1,12 @@
+# BED, COT and DESK (paper Table 1: #C 11).
+# Designs are single watertight meshes (configs/designs/, made by tools/designs from the specs).
+name: bed_cot_desk
+seed: 1
+units: mm
+designs:
+  - { name: bed,  mesh: designs/bed.obj }
+  - { name: cot,  mesh: designs/cot.obj }
+  - { name: desk, mesh: designs/desk.obj }
+pipeline:
+  - { id: cages, type: cage_fitters.plane_grid }
+  - { id: export_cages, type: exporters.cages }

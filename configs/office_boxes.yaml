@@ -1,0 +1,12 @@
+# OFFICE BOX 1-3 (paper Table 1: #C 11).
+# Designs are single watertight meshes (configs/designs/, made by tools/designs from the specs).
+name: office_boxes
+seed: 1
+units: mm
+designs:
+  - { name: office_box_1, mesh: designs/office_box_1.obj }
+  - { name: office_box_2, mesh: designs/office_box_2.obj }
+  - { name: office_box_3, mesh: designs/office_box_3.obj }
+pipeline:
+  - { id: cages, type: cage_fitters.plane_grid }
+  - { id: export_cages, type: exporters.cages }

@@ -1,0 +1,11 @@
+# SHOE RACK and LAUNDRY BOX (paper Table 1: #C 10).
+# Designs are single watertight meshes (configs/designs/, made by tools/designs from the specs).
+name: shoe_rack_laundry_box
+seed: 1
+units: mm
+designs:
+  - { name: shoe_rack,   mesh: designs/shoe_rack.obj }
+  - { name: laundry_box, mesh: designs/laundry_box.obj }
+pipeline:
+  - { id: cages, type: cage_fitters.plane_grid }
+  - { id: export_cages, type: exporters.cages }

@@ -1,0 +1,11 @@
+# STEP LADDER and CHAIR (paper Fig. 3, Table 1: #C 9).
+# Designs are single watertight meshes (configs/designs/, made by tools/designs from the specs).
+name: step_ladder_chair
+seed: 1
+units: mm
+designs:
+  - { name: step_ladder, mesh: designs/step_ladder.obj }
+  - { name: chair,       mesh: designs/chair.obj }
+pipeline:
+  - { id: cages, type: cage_fitters.plane_grid }
+  - { id: export_cages, type: exporters.cages }

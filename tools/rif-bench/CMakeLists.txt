@@ -1,9 +1,9 @@
 find_package(benchmark REQUIRED)
-add_executable(rif-bench rif_bench.cpp fitters_bench.cpp)
+add_executable(rif-bench rif_bench.cpp decomposition_bench.cpp fitters_bench.cpp)
 # fitters_bench.cpp runs every registered mesh cage fitter on configs/designs/*.obj (it uses the
 # rif_plugins, include and RIF_SOURCE_DIR settings below as well).
 target_link_libraries(rif-bench PRIVATE rif_framework benchmark::benchmark)
-# runs the decomposers.bipartite plugin on the fixtures under tests/data.
+# decomposition_bench.cpp runs the decomposers.bipartite plugin on the fixtures under tests/data.
 target_link_libraries(rif-bench PRIVATE rif_plugins)
 target_include_directories(rif-bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rif-bench PRIVATE RIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,444 @@
+// Editing one design's cages while keeping its semantics (paper section 4, step 3: "we may
+// slightly translate adjacent cages to avoid cage collision and to enforce the contact and
+// alignment constraints"). Only translations of neighbours are made, never resizes of them: a
+// neighbour that would have to change size makes the edit fail, and the correspondence that
+// asked for it is discarded, as the paper discards pairs whose resize breaks the constraints.
+
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
+
+#include "engine.hpp"
+
+namespace rif::plugins::decomposers::engine {
+
+namespace {
+
+Length face(const Box& b, int ax, int side) { return side ? b.max[ax] : b.min[ax]; }
+
+Length abs_length(Length v) { return v < 0 ? -v : v; }
+
+// Whether the alive members of a plane group still have their faces on one plane.
+bool coplanar(const PlaneGroup& g, const std::vector<Piece>& pieces, const std::vector<Box>* boxes) {
+  const int ax = axis(g.normal);
+  const int side = sign(g.normal) > 0 ? 1 : 0;
+  bool first = true;
+  Length at = 0;
+  for (int p : g.pieces) {
+    if (!pieces[static_cast<std::size_t>(p)].alive) continue;
+    const Box& b = boxes ? (*boxes)[static_cast<std::size_t>(p)] : pieces[static_cast<std::size_t>(p)].box;
+    const Length c = face(b, ax, side);
+    if (first) {
+      at = c;
+      first = false;
+    } else if (c != at) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The box `old` resized to `size` with each changed axis anchored: 0 keeps the min face, 1 the
+// max face, 2 the centre.
+Box anchored(const Box& old, const Vec3i& size, const std::array<int, 3>& anchor) {
+  Box b = old;
+  for (int ax = 0; ax < 3; ++ax) {
+    const Length have = old.max[ax] - old.min[ax];
+    if (have == size[ax]) continue;
+    switch (anchor[ax]) {
+      case 0:
+        b.max[ax] = old.min[ax] + size[ax];
+        break;
+      case 1:
+        b.min[ax] = old.max[ax] - size[ax];
+        break;
+      default:
+        b.min[ax] = old.min[ax] + (have - size[ax]) / 2;
+        b.max[ax] = b.min[ax] + size[ax];
+        break;
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+void DesignState::refresh_touches() {
+  // Cleared rather than reassigned: the inner vectors keep their capacity across the many
+  // refreshes of a run.
+  touches.resize(pieces.size());
+  for (auto& t : touches) t.clear();
+  for (std::size_t a = 0; a < pieces.size(); ++a) {
+    if (!pieces[a].alive) continue;
+    for (std::size_t b = a + 1; b < pieces.size(); ++b) {
+      if (!pieces[b].alive) continue;
+      const auto c = face_contact(pieces[a].box, pieces[b].box);
+      if (!c) continue;
+      touches[a].push_back(Touch{static_cast<int>(b), c->normal});
+      touches[b].push_back(Touch{static_cast<int>(a), opposite(c->normal)});
+    }
+  }
+}
+
+std::vector<int> DesignState::alive() const {
+  std::vector<int> out;
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    if (pieces[p].alive) out.push_back(static_cast<int>(p));
+  }
+  return out;
+}
+
+Edit propose_edit(const Problem& problem, const DesignState& design, int design_index,
+                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush) {
+  const std::vector<Piece>& pieces = design.pieces;
+  const std::size_t n = pieces.size();
+  // Per-thread scratch: an edit is proposed thousands of times per run, and the runs go on
+  // in parallel, each call finishing before its thread takes other work.
+  struct Event {
+    int piece;
+    int ax;
+    int side;
+    Length delta;
+  };
+  struct Scratch {
+    std::vector<Box> nb;
+    std::vector<std::uint8_t> state;
+    std::vector<std::uint8_t> axes;
+    std::vector<int> touched;
+    std::vector<Event> queue;
+  };
+  thread_local Scratch scratch;
+  std::vector<Box>& nb = scratch.nb;
+  nb.resize(n);
+  for (std::size_t i = 0; i < n; ++i) nb[i] = pieces[i].box;
+  // 0: untouched, 1: given by the caller (fixed), 2: translated by the propagation.
+  std::vector<std::uint8_t>& state = scratch.state;
+  state.assign(n, 0);
+  std::vector<std::uint8_t>& axes = scratch.axes;
+  axes.assign(n, 0);
+  std::vector<int>& touched = scratch.touched;
+  touched.clear();
+  std::vector<Event>& queue = scratch.queue;
+  queue.clear();
+  Edit edit;
+
+  for (const auto& [p, box] : changes) {
+    const std::size_t i = static_cast<std::size_t>(p);
+    nb[i] = box;
+    state[i] = 1;
+    touched.push_back(p);
+    for (int ax = 0; ax < 3; ++ax) {
+      for (int side = 0; side < 2; ++side) {
+        const Length delta = face(box, ax, side) - face(pieces[i].box, ax, side);
+        if (delta != 0) queue.push_back({p, ax, side, delta});
+      }
+    }
+  }
+
+  // A piece asked to have its face (ax, side) moved by delta: translate it when it is free on
+  // that axis; otherwise check that the face already moves so. A contact that cannot be kept
+  // this way fails the edit; a flush face that cannot follow only loses its alignment.
+  const auto require = [&](int q, int ax, int side, Length delta, bool hard) {
+    const std::size_t i = static_cast<std::size_t>(q);
+    const std::uint8_t bit = static_cast<std::uint8_t>(1u << ax);
+    if (state[i] == 0 || (state[i] == 2 && !(axes[i] & bit))) {
+      if (state[i] == 0) touched.push_back(q);
+      state[i] = 2;
+      axes[i] |= bit;
+      nb[i].min[ax] += delta;
+      nb[i].max[ax] += delta;
+      queue.push_back({q, ax, 0, delta});
+      queue.push_back({q, ax, 1, delta});
+      return true;
+    }
+    const Length moved = face(nb[i], ax, side) - face(pieces[i].box, ax, side);
+    return moved == delta || !hard;
+  };
+
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Event ev = queue[head];
+    const Box& old = pieces[static_cast<std::size_t>(ev.piece)].box;
+    const Length at = face(old, ev.ax, ev.side);
+    for (const Touch& t : design.touches[static_cast<std::size_t>(ev.piece)]) {
+      if (axis(t.normal) == ev.ax) {
+        // The neighbour sits on the moving face when the contact normal points out of it.
+        if ((sign(t.normal) > 0) != (ev.side == 1)) continue;
+        if (!require(t.other, ev.ax, 1 - ev.side, ev.delta, true)) {
+          edit.fail = FailKind::BreaksSemantics;
+          return edit;
+        }
+      } else if (follow_flush) {
+        const Box& qb = pieces[static_cast<std::size_t>(t.other)].box;
+        if (face(qb, ev.ax, ev.side) == at) require(t.other, ev.ax, ev.side, ev.delta, false);
+      }
+    }
+  }
+
+  const Params& params = problem.params();
+  const Length max_move = problem.max_move(design_index);
+  const Length floor = problem.floor(design_index);
+  double cost = 0.0;
+  for (int p : touched) {
+    const std::size_t i = static_cast<std::size_t>(p);
+    const Box& old = pieces[i].box;
+    const Box& now = nb[i];
+    if (!now.is_proper()) {
+      edit.fail = FailKind::BreaksSemantics;
+      return edit;
+    }
+    const bool resized = now.size() != old.size();
+    if (resized) {
+      if (relative_change(now, pieces[i].ref) > params.alpha + 1e-12) {
+        edit.fail = FailKind::ResizeTooLarge;
+        return edit;
+      }
+    } else {
+      // The bound is on the cage's total translation, so that many small moves cannot add up
+      // to a large one.
+      const Vec3i t = now.min - old.min;
+      const Vec3i total = pieces[i].moved + t;
+      const Length m = std::max({abs_length(total.x), abs_length(total.y), abs_length(total.z)});
+      if (m > max_move) {
+        edit.fail = FailKind::BreaksSemantics;
+        return edit;
+      }
+      cost += static_cast<double>(abs_length(t.x) + abs_length(t.y) + abs_length(t.z));
+    }
+    if (params.keep_floor && old.min.z == floor && now.min.z != floor) {
+      edit.fail = FailKind::BreaksSemantics;
+      return edit;
+    }
+    for (std::size_t q = 0; q < n; ++q) {
+      if (q == i || !pieces[q].alive) continue;
+      if (now.overlaps_interior(nb[q])) {
+        edit.fail = FailKind::BreaksSemantics;
+        return edit;
+      }
+    }
+  }
+  for (const auto& [a, b] : design.required) {
+    const std::size_t ia = static_cast<std::size_t>(a);
+    const std::size_t ib = static_cast<std::size_t>(b);
+    if (!state[ia] && !state[ib]) continue;
+    if (!face_contact(nb[ia], nb[ib])) {
+      edit.fail = FailKind::BreaksSemantics;
+      return edit;
+    }
+  }
+  // Alignments are kept where the edit can (flush faces follow), but losing one is not a
+  // reason to refuse: it only makes this edit dearer than one that keeps it.
+  std::size_t broken = 0;
+  for (const PlaneGroup& g : design.planes) {
+    bool involved = false;
+    for (int p : g.pieces) {
+      if (state[static_cast<std::size_t>(p)]) {
+        involved = true;
+        break;
+      }
+    }
+    if (involved && coplanar(g, pieces, nullptr) && !coplanar(g, pieces, &nb)) ++broken;
+  }
+  cost += static_cast<double>(broken) * static_cast<double>(problem.extent(design_index));
+
+  edit.cost = cost;
+  edit.boxes.reserve(touched.size());
+  for (int p : touched) edit.boxes.emplace_back(p, nb[static_cast<std::size_t>(p)]);
+  return edit;
+}
+
+Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size) {
+  const DesignState& design = state.designs[static_cast<std::size_t>(design_index)];
+  const Piece& pc = design.pieces[static_cast<std::size_t>(piece)];
+  Edit none;
+  if (pc.box.size() == size) return none;
+  if (size.x <= 0 || size.y <= 0 || size.z <= 0) {
+    none.fail = FailKind::ResizeTooLarge;
+    return none;
+  }
+
+  // Symmetry partners (paper step 3: "in case we resize a cage in a symmetry group ..., other
+  // cages in the group should also be resized accordingly"): every whole cage of the group
+  // that still has the piece's size, resized the same way mirrored.
+  struct Partner {
+    int piece;
+    std::uint8_t flip;
+  };
+  std::vector<Partner> partners;
+  if (pc.group >= 0) {
+    for (std::size_t q = 0; q < design.pieces.size(); ++q) {
+      const Piece& other = design.pieces[q];
+      if (static_cast<int>(q) == piece || !other.alive || other.group != pc.group) continue;
+      if (other.box.size() != pc.box.size()) continue;
+      const std::uint8_t flip = problem.flip(design_index, piece, static_cast<int>(q));
+      if (flip == 0xFF) continue;
+      // A partner that is already a part shared with other designs cannot change alone.
+      if (state.classes[static_cast<std::size_t>(other.cls)].members.size() > 1) {
+        none.fail = FailKind::BreaksSemantics;
+        return none;
+      }
+      partners.push_back({static_cast<int>(q), flip});
+    }
+  }
+
+  std::vector<int> changed;
+  for (int ax = 0; ax < 3; ++ax) {
+    if (pc.box.size()[ax] != size[ax]) changed.push_back(ax);
+  }
+  int combos = 1;
+  for (std::size_t k = 0; k < changed.size(); ++k) combos *= 3;
+
+  Edit best;
+  best.fail = FailKind::BreaksSemantics;
+  best.cost = std::numeric_limits<double>::infinity();
+  FailKind worst = FailKind::None;
+  for (int combo = 0; combo < combos; ++combo) {
+    std::array<int, 3> anchor{0, 0, 0};
+    int rest = combo;
+    for (int ax : changed) {
+      anchor[static_cast<std::size_t>(ax)] = rest % 3;
+      rest /= 3;
+    }
+    std::vector<std::pair<int, Box>> changes;
+    changes.emplace_back(piece, anchored(pc.box, size, anchor));
+    for (const Partner& partner : partners) {
+      // A mirror across an axis swaps which face of that axis is the anchored one.
+      std::array<int, 3> mirrored = anchor;
+      for (int ax = 0; ax < 3; ++ax) {
+        if ((partner.flip >> ax) & 1u) {
+          int& a = mirrored[static_cast<std::size_t>(ax)];
+          if (a == 0)
+            a = 1;
+          else if (a == 1)
+            a = 0;
+        }
+      }
+      const Box& ob = design.pieces[static_cast<std::size_t>(partner.piece)].box;
+      changes.emplace_back(partner.piece, anchored(ob, size, mirrored));
+    }
+    for (int follow = 1; follow >= 0; --follow) {
+      Edit e = propose_edit(problem, design, design_index, changes, follow == 1);
+      if (e.fail == FailKind::None) {
+        if (e.cost < best.cost) best = std::move(e);
+        break;
+      }
+      if (static_cast<int>(e.fail) > static_cast<int>(worst)) worst = e.fail;
+    }
+  }
+  if (best.cost == std::numeric_limits<double>::infinity()) {
+    best.fail = worst == FailKind::None ? FailKind::BreaksSemantics : worst;
+    best.boxes.clear();
+  }
+  return best;
+}
+
+void commit(RunState& state, int design_index, const Edit& edit) {
+  DesignState& design = state.designs[static_cast<std::size_t>(design_index)];
+  for (const auto& [p, box] : edit.boxes) {
+    Piece& pc = design.pieces[static_cast<std::size_t>(p)];
+    if (box.size() == pc.box.size()) {
+      // A move carries the reference along: only resizing counts as a change of the cage.
+      const Vec3i t = box.min - pc.box.min;
+      pc.ref = pc.ref.translated(t);
+      pc.moved += t;
+    }
+    pc.box = box;
+    PartClass& cls = state.classes[static_cast<std::size_t>(pc.cls)];
+    if (cls.members.size() == 1) {
+      cls.size = box.size();
+      cls.members[0].perm = {0, 1, 2};
+    }
+  }
+  design.refresh_touches();
+}
+
+std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, Length at) {
+  DesignState& design = state.designs[static_cast<std::size_t>(d)];
+  const Piece parent = design.pieces[static_cast<std::size_t>(p)];
+  const int lower = static_cast<int>(design.pieces.size());
+  const int upper = lower + 1;
+
+  Piece lo = parent;
+  lo.box.max[split_axis] = at;
+  Piece hi = parent;
+  hi.box.min[split_axis] = at;
+  // Each piece is measured against the part of the parent's reference on its side of the cut;
+  // a piece beyond the reference has an empty one, so it can never pass the alpha bound.
+  lo.ref.max[split_axis] = std::max(lo.ref.min[split_axis], std::min(lo.ref.max[split_axis], at));
+  hi.ref.min[split_axis] = std::min(hi.ref.max[split_axis], std::max(hi.ref.min[split_axis], at));
+  for (Piece* c : {&lo, &hi}) {
+    c->parent = p;
+    c->lower = c->upper = -1;
+    c->split_axis = -1;
+    c->group = -1;
+    c->alive = true;
+    c->at_split = Box{};
+  }
+  lo.cls = static_cast<int>(state.classes.size());
+  hi.cls = lo.cls + 1;
+  for (int k = 0; k < 2; ++k) {
+    const Piece& c = k == 0 ? lo : hi;
+    PartClass cls;
+    cls.size = c.box.size();
+    cls.members.push_back(Member{d, k == 0 ? lower : upper, {0, 1, 2}});
+    cls.designs = std::uint64_t{1} << d;
+    state.classes.push_back(std::move(cls));
+  }
+  PartClass& old_class = state.classes[static_cast<std::size_t>(parent.cls)];
+  old_class.alive = false;
+  old_class.members.clear();
+  old_class.designs = 0;
+
+  design.pieces.push_back(lo);
+  design.pieces.push_back(hi);
+  Piece& cut = design.pieces[static_cast<std::size_t>(p)];
+  cut.alive = false;
+  cut.lower = lower;
+  cut.upper = upper;
+  cut.split_axis = split_axis;
+  cut.split_at = at;
+  cut.at_split = parent.box;
+  cut.group = -1;
+
+  // The parent's required contacts pass to the pieces that touch the neighbour; the two pieces
+  // must stay together.
+  std::vector<std::pair<int, int>> required;
+  required.reserve(design.required.size() + 2);
+  for (const auto& [a, b] : design.required) {
+    if (a != p && b != p) {
+      required.emplace_back(a, b);
+      continue;
+    }
+    const int other = a == p ? b : a;
+    const Box& ob = design.pieces[static_cast<std::size_t>(other)].box;
+    for (int c : {lower, upper}) {
+      if (face_contact(design.pieces[static_cast<std::size_t>(c)].box, ob)) required.emplace_back(c, other);
+    }
+  }
+  required.emplace_back(lower, upper);
+  design.required = std::move(required);
+
+  for (PlaneGroup& g : design.planes) {
+    const auto it = std::find(g.pieces.begin(), g.pieces.end(), p);
+    if (it == g.pieces.end()) continue;
+    g.pieces.erase(it);
+    const int ax = axis(g.normal);
+    const int side = sign(g.normal) > 0 ? 1 : 0;
+    const Length want = face(parent.box, ax, side);
+    for (int c : {lower, upper}) {
+      if (face(design.pieces[static_cast<std::size_t>(c)].box, ax, side) == want) g.pieces.push_back(c);
+    }
+  }
+
+  // The two pieces were one board: their faces along the cut stay co-planar where possible.
+  for (int ax = 0; ax < 3; ++ax) {
+    if (ax == split_axis) continue;
+    for (int sg = 1; sg >= -1; sg -= 2) design.planes.push_back(PlaneGroup{make_direction(ax, sg), {lower, upper}});
+  }
+
+  state.failures[static_cast<std::size_t>(d)].resize(design.pieces.size());
+  state.split_order[static_cast<std::size_t>(d)].push_back(p);
+  design.refresh_touches();
+  return {lower, upper};
+}
+
+}  // namespace rif::plugins::decomposers::engine

@@ -1,0 +1,95 @@
+// rif-bench: co-decomposition (decomposers.bipartite) on every paper experiment of Table 1, as
+// cage files (tests/data/decomposition/*.yaml), with the stage's default options (32 runs, keep
+// 10, post-processing included).
+//   build/tools/rif-bench/rif-bench --benchmark_filter=Decomposition
+// Counters: common_parts (#C of Table 1, to compare with `paper_parts`), the paper's T-co-D in
+// seconds (`paper_seconds`), unmatched cages and the objective of Eq. 2. Threads: all cores
+// (the result is the same for any thread count; the time is not).
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "plugins/cage_fitters/yaml/yaml.hpp"
+#include "plugins/decomposers/bipartite/bipartite.hpp"
+#include "rif/config/diagnostics.hpp"
+
+#ifndef RIF_SOURCE_DIR
+#define RIF_SOURCE_DIR "."
+#endif
+
+namespace {
+
+struct Experiment {
+  const char* name;
+  std::vector<const char*> designs;
+  int paper_parts;                         // Table 1, #C
+  double paper_seconds;                    // Table 1, T-co-D
+  std::vector<std::string> together = {};  // designs standing at once (the stage's `together`)
+};
+
+const std::vector<Experiment>& experiments() {
+  static const std::vector<Experiment> list = {
+      {"step_ladder_chair", {"step_ladder", "chair"}, 9, 0.4},
+      {"bookshelves", {"bookshelf_1", "bookshelf_2", "bookshelf_3", "bookshelf_4"}, 8, 2.7},
+      {"bed_cot_desk", {"bed", "cot", "desk"}, 11, 0.6},
+      {"ladder_stool_truck", {"ladder", "stool", "hand_truck"}, 11, 24.8},
+      {"bookshelf_table_chairs", {"bookshelf", "table", "chair_1", "chair_2"}, 16, 275.0, {"table chair_1 chair_2"}},
+      {"office_boxes", {"office_box_1", "office_box_2", "office_box_3"}, 11, 38.0},
+      {"shoe_rack_laundry_box", {"shoe_rack", "laundry_box"}, 10, 0.5},
+  };
+  return list;
+}
+
+rif::CageSet load(const Experiment& e) {
+  rif::CageSet set;
+  for (const char* name : e.designs) {
+    rif::config::Diagnostics diags;
+    const std::string path = std::string(RIF_SOURCE_DIR) + "/tests/data/decomposition/" + name + ".yaml";
+    set.designs.push_back(rif::plugins::cage_fitters::read_cage_file(path, name, {}, diags));
+    diags.throw_if_any();
+  }
+  return set;
+}
+
+void BM_Decomposition(benchmark::State& state) {
+  const Experiment& e = experiments().at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(e.name);
+  const rif::CageSet cages = load(e);
+  rif::plugins::decomposers::BipartiteDecomposer::Options options;
+  options.together = e.together;
+  rif::Decomposition d;
+  for (auto _ : state) {
+    d = rif::plugins::decomposers::decompose(cages, options, 1, 0);
+    // Not DoNotOptimize(d.stats.objective): its "+r" constraint on a double lvalue lets GCC
+    // hand back garbage; an integer field is as good a sink.
+    benchmark::DoNotOptimize(d.stats.common_parts);
+  }
+  state.counters["common_parts"] = static_cast<double>(d.stats.common_parts);
+  state.counters["paper_parts"] = e.paper_parts;
+  state.counters["paper_seconds"] = e.paper_seconds;
+  state.counters["unmatched"] = static_cast<double>(d.unmatched.size());
+  state.counters["objective"] = d.stats.objective;
+}
+// CPU is the process's (all threads): on an idle machine the wall time is about CPU / cores.
+BENCHMARK(BM_Decomposition)->DenseRange(0, 6)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One run of steps 1 to 4 on one thread, without post-processing: the unit the 32 runs share.
+void BM_DecompositionSingleRun(benchmark::State& state) {
+  const Experiment& e = experiments().at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(e.name);
+  const rif::CageSet cages = load(e);
+  rif::plugins::decomposers::BipartiteDecomposer::Options options;
+  options.together = e.together;
+  options.runs = 1;
+  options.keep = 1;
+  options.merge_joints = false;
+  options.extra_parts = false;
+  std::uint64_t seed = 1;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(rif::plugins::decomposers::decompose(cages, options, seed++, 1).stats.objective);
+}
+BENCHMARK(BM_DecompositionSingleRun)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

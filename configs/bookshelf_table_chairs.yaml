@@ -10,4 +10,6 @@ designs:
   - { name: chair_2,   mesh: designs/chair_2.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
+  - { id: decomp, type: decomposers.bipartite, options: { together: ["table chair_1 chair_2"] } }
   - { id: export_cages, type: exporters.cages }
+  - { id: report, type: exporters.decomposition }

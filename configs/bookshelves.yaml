@@ -10,4 +10,6 @@ designs:
   - { name: bookshelf_4, mesh: designs/bookshelf_4.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
+  - { id: decomp, type: decomposers.bipartite }
   - { id: export_cages, type: exporters.cages }
+  - { id: report, type: exporters.decomposition }

@@ -9,4 +9,6 @@ designs:
   - { name: office_box_3, mesh: designs/office_box_3.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
+  - { id: decomp, type: decomposers.bipartite }
   - { id: export_cages, type: exporters.cages }
+  - { id: report, type: exporters.decomposition }

@@ -8,4 +8,6 @@ designs:
   - { name: chair,       mesh: designs/chair.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
+  - { id: decomp, type: decomposers.bipartite }
   - { id: export_cages, type: exporters.cages }
+  - { id: report, type: exporters.decomposition }

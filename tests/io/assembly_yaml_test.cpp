@@ -41,6 +41,7 @@ TEST(AssemblyYaml, UnitsAreExactMicrometres) {
   EXPECT_EQ(io::to_micrometres(12.5, "mm"), 12500);
   EXPECT_EQ(io::to_micrometres(1, "in"), 25400);
   EXPECT_EQ(io::to_micrometres(0.1, "cm"), 1000);
+  EXPECT_FALSE(io::to_micrometres(1, "um"));
   EXPECT_FALSE(io::to_micrometres(0.0001, "mm"));  // a tenth of a micrometre
   EXPECT_FALSE(io::to_micrometres(1, "furlong"));
 }

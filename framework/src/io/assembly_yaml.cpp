@@ -9,19 +9,18 @@
 
 #include "rif/analysis/assembly_analysis.hpp"
 #include "rif/config/diagnostics.hpp"
+#include "rif/io/units.hpp"
 
 namespace rif::io {
 
 std::optional<Length> to_micrometres(double value, const std::string& units) {
-  static const std::map<std::string, double> per_unit = {
-      {"um", 1.0}, {"mm", 1000.0}, {"cm", 10000.0}, {"m", 1'000'000.0}, {"in", 25400.0}};
-  const auto it = per_unit.find(units);
-  if (it == per_unit.end() || !std::isfinite(value)) return std::nullopt;
-  const double um = value * it->second;
-  if (std::abs(um) > 1e15) return std::nullopt;
+  const auto per_unit = micrometres_per(units);
+  if (!per_unit || !std::isfinite(value)) return std::nullopt;
+  const double um = value * static_cast<double>(*per_unit);
+  if (std::abs(um) > static_cast<double>(kMaxLength)) return std::nullopt;
   const double rounded = std::round(um);
-  // Lengths must be exact: a value that is not a whole number of micrometres is a typo, not a
-  // rounding matter (contacts are decided by equality of coordinates).
+  // JSON numbers arrive as doubles: accept them only when they are a whole number of
+  // micrometres up to the double's own precision (files written by rif always are).
   if (std::abs(um - rounded) > 1e-6 * std::max(1.0, std::abs(um))) return std::nullopt;
   return static_cast<Length>(rounded);
 }
@@ -51,14 +50,17 @@ class Reader {
   }
 
   std::optional<Length> length(const YAML::Node& node, const std::string& path, const std::string& units) {
-    double v = 0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, v)) {
-      error(node, path, "expected a number");
-      return std::nullopt;
+    Length um = 0;
+    // Exact decimal parsing (never through double): contacts are decided by equal coordinates.
+    switch (node.IsScalar() ? parse_length(node.Scalar(), *micrometres_per(units), um) : LengthParse::NotNumber) {
+      case LengthParse::Ok: return um;
+      case LengthParse::NotNumber: error(node, path, "expected a number"); break;
+      case LengthParse::NotWhole:
+        error(node, path, "length " + node.Scalar() + " " + units + " is not a whole number of micrometres");
+        break;
+      case LengthParse::TooLarge: error(node, path, "length " + node.Scalar() + " " + units + " is too large"); break;
     }
-    auto um = to_micrometres(v, units);
-    if (!um) error(node, path, "length " + node.Scalar() + " " + units + " is not a whole number of micrometres");
-    return um;
+    return std::nullopt;
   }
 
   std::optional<Vec3i> point(const YAML::Node& node, const std::string& path, const std::string& units) {
@@ -113,8 +115,8 @@ Assembly read_assembly_yaml(const std::string& path) {
   std::string units = "mm";
   if (root["units"]) {
     units = root["units"].IsScalar() ? root["units"].Scalar() : "";
-    if (!to_micrometres(1, units)) {
-      r.error(root["units"], "units", "unknown unit '" + units + "' (known: mm, cm, m, in, um)");
+    if (!micrometres_per(units)) {
+      r.error(root["units"], "units", "unknown unit '" + units + "' (known: mm, cm, m, in)");
       units = "mm";
     }
   }

@@ -3,7 +3,7 @@
 ///
 /// ```yaml
 /// name: three_part_lig          # optional, default: the file name without extension
-/// units: mm                     # mm (default), cm, m, in or um; lengths become integer micrometres
+/// units: mm                     # mm (default), cm, m or in; lengths become integer micrometres
 /// parts:                        # required, at least one
 ///   - { name: K, box: [[0, 0, 0], [10, 10, 10]] }          # min and max corners, or
 ///   - { name: A, min: [10, 0, 0], size: [10, 10, 10] }     # min corner and size

@@ -1,0 +1,296 @@
+#include "rif/model/joint_graph.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <tuple>
+
+#include "rif/model/joint_type.hpp"
+
+namespace rif {
+namespace {
+
+// A half joint is found from the contact it serves: (design, cage, neighbour) is unique, since
+// a location never holds two connections of one design's cage to the same neighbour.
+using UseKey = std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>;
+
+const DecomposedCage& cage_at(const Decomposition& d, DesignId design, CageId cage) {
+  if (!design.valid() || design.value >= d.designs.size())
+    throw std::invalid_argument("build_joint_graph: unknown design in a joint location");
+  const DecomposedDesign& dd = d.designs[design.value];
+  if (!cage.valid() || cage.value >= dd.cages.size())
+    throw std::invalid_argument("build_joint_graph: unknown cage in design " + dd.design);
+  return dd.cages[cage.value];
+}
+
+// The direction of the half joint at the other end of `c`, given d (part frame) at the `from`
+// end: Eq. 3 solved for the far side, T_far d_far = -T_near d_near.
+Direction propagate(const Decomposition& d, const DesignConnection& c, bool from_a, Direction near) {
+  const DecomposedCage& ca = d.designs[c.design.value].cages[c.cage_a.value];
+  const DecomposedCage& cb = d.designs[c.design.value].cages[c.cage_b.value];
+  const DecomposedCage& n = from_a ? ca : cb;
+  const DecomposedCage& f = from_a ? cb : ca;
+  return f.pose.rotation.inverse().apply(opposite(n.pose.rotation.apply(near)));
+}
+
+// Whether an assignment of a's and b's part-frame directions satisfies Eq. 3 and the joint
+// geometry at `c`.
+bool satisfies(const Decomposition& d, const DesignConnection& c, Direction da, Direction db) {
+  const DecomposedDesign& dd = d.designs[c.design.value];
+  const Direction wa = dd.cages[c.cage_a.value].pose.rotation.apply(da);
+  const Direction wb = dd.cages[c.cage_b.value].pose.rotation.apply(db);
+  if (wa != opposite(wb)) return false;
+  return std::find(c.allowed.begin(), c.allowed.end(), wa) != c.allowed.end();
+}
+
+double log10_of(std::size_t v) { return v == 0 ? 0.0 : std::log10(static_cast<double>(v)); }
+
+// The part's box symmetries S (|S size| == size) and the association R_u S per instance.
+void fill_poses(const Decomposition& d, PartPoses& p) {
+  const DecompositionPart& part = d.parts[p.part.value];
+  for (std::size_t u = 0; u < p.cages.size(); ++u) {
+    const DecomposedCage& c = cage_at(d, p.designs[u], p.cages[u]);
+    p.candidates.push_back(c.candidate_poses.size());
+    p.log10_free_choices += log10_of(std::max<std::size_t>(c.candidate_poses.size(), 1));
+  }
+  // Symmetries come from the part's own extent, not from one instance's candidates, so that
+  // an instance whose candidates disagree shows up as association_holds == false.
+  for (const Rotation& s : Rotation::all()) {
+    const Vec3i m = s.apply(part.size);
+    if (Vec3i{std::abs(m.x), std::abs(m.y), std::abs(m.z)} == part.size) p.symmetries.push_back(s);
+  }
+  for (const Rotation& s : p.symmetries) {
+    std::vector<Rotation> row;
+    for (std::size_t u = 0; u < p.cages.size(); ++u) {
+      const DecomposedCage& c = cage_at(d, p.designs[u], p.cages[u]);
+      const Rotation r = c.pose.rotation * s;
+      if (std::find(c.candidate_poses.begin(), c.candidate_poses.end(), r) == c.candidate_poses.end())
+        p.association_holds = false;
+      row.push_back(r);
+    }
+    p.associated.push_back(std::move(row));
+  }
+}
+
+}  // namespace
+
+JointGraphModel build_joint_graph(const Decomposition& d, const JointType* joint_type) {
+  JointGraphModel model;
+  std::map<UseKey, HalfJointId> by_use;
+
+  // Half joints: one per merged location, numbered part by part so that a part's half joints
+  // are contiguous (J_{i,j} is id offset_i + j).
+  for (const DecompositionPart& part : d.parts) {
+    for (std::size_t j = 0; j < part.joints.size(); ++j) {
+      const JointLocation& loc = part.joints[j];
+      const HalfJointId id = model.graph.add_half_joint(part.id);
+      HalfJointInfo info{id, part.id, j, loc.face, loc.region, {}};
+      for (const JointLocation::Use& use : loc.uses) {
+        const DecomposedCage& c = cage_at(d, use.design, use.cage);
+        if (c.part != part.id)
+          throw std::invalid_argument("build_joint_graph: a joint location of " + part.name +
+                                      " names a cage filled by another part");
+        cage_at(d, use.design, use.neighbour);
+        info.designs.push_back(use.design);
+        by_use[{use.design.value, use.cage.value, use.neighbour.value}] = id;
+      }
+      std::sort(info.designs.begin(), info.designs.end());
+      info.designs.erase(std::unique(info.designs.begin(), info.designs.end()), info.designs.end());
+      model.half_joints.push_back(std::move(info));
+    }
+  }
+
+  // Connections: from each design's own contacts (not from the uses), so that a contact the
+  // joint locations miss is reported instead of silently dropped.
+  model.connections.resize(d.designs.size());
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const DesignId design(static_cast<DesignId::value_type>(di));
+    for (std::size_t a = 0; a < dd.cages.size(); ++a) {
+      for (std::size_t b = a + 1; b < dd.cages.size(); ++b) {
+        const auto contact = face_contact(dd.cages[a].box, dd.cages[b].box);
+        if (!contact) continue;
+        DesignConnection c;
+        c.design = design;
+        c.cage_a = dd.cages[a].id;
+        c.cage_b = dd.cages[b].id;
+        c.part_a = dd.cages[a].part;
+        c.part_b = dd.cages[b].part;
+        c.normal = contact->normal;
+        if (joint_type) {
+          if (const auto ctx = make_joint_context(dd.cages[a].box, dd.cages[b].box))
+            c.allowed = joint_type->free_directions(*ctx);
+        } else {
+          for (Direction dir : kAllDirections)
+            if (dir != c.normal) c.allowed.push_back(dir);
+        }
+        const auto ha = by_use.find({design.value, c.cage_a.value, c.cage_b.value});
+        const auto hb = by_use.find({design.value, c.cage_b.value, c.cage_a.value});
+        if (ha != by_use.end()) c.half_a = ha->second;
+        if (hb != by_use.end()) c.half_b = hb->second;
+        if (!c.half_a.valid() || !c.half_b.valid()) {
+          model.unresolved.push_back(std::move(c));
+          continue;
+        }
+        // Instances are the cage ids: two cages of one part are two instances of it.
+        model.graph.connect(c.half_a, c.half_b, design, InstanceId(c.cage_a.value), InstanceId(c.cage_b.value));
+        model.connections[di].push_back(std::move(c));
+      }
+    }
+  }
+
+  // Subgraphs and their direction choices: fixing d at the smallest half joint fixes the whole
+  // component through Eq. 3, so trying the six root directions enumerates every solution.
+  std::vector<std::vector<std::pair<const DesignConnection*, bool>>> incident(model.half_joints.size());
+  for (const auto& list : model.connections) {
+    for (const DesignConnection& c : list) {
+      incident[c.half_a.value].push_back({&c, true});
+      if (c.half_b != c.half_a) incident[c.half_b.value].push_back({&c, false});
+    }
+  }
+  for (const std::vector<HalfJointId>& members : model.graph.subgraphs()) {
+    JointSubgraph sub;
+    sub.half_joints = members;
+    std::map<std::uint32_t, std::size_t> slot;
+    for (std::size_t t = 0; t < members.size(); ++t) slot[members[t].value] = t;
+    for (Direction root : kAllDirections) {
+      std::vector<std::optional<Direction>> dir(members.size());
+      dir[0] = root;
+      std::vector<HalfJointId> stack{members[0]};
+      bool ok = true;
+      while (ok && !stack.empty()) {
+        const HalfJointId h = stack.back();
+        stack.pop_back();
+        const Direction dh = *dir[slot[h.value]];
+        for (const auto& [c, at_a] : incident[h.value]) {
+          // A self-connection (same half joint on two instances) is checked below, both ends.
+          const HalfJointId other = at_a ? c->half_b : c->half_a;
+          const Direction want = propagate(d, *c, at_a, dh);
+          auto& od = dir[slot[other.value]];
+          if (!od) {
+            od = want;
+            stack.push_back(other);
+          } else if (*od != want) {
+            ok = false;
+            break;
+          }
+        }
+      }
+      if (!ok) continue;
+      for (const HalfJointId h : members) {
+        for (const auto& [c, at_a] : incident[h.value]) {
+          if (!at_a) continue;
+          if (!satisfies(d, *c, *dir[slot[c->half_a.value]], *dir[slot[c->half_b.value]])) ok = false;
+        }
+      }
+      if (!ok) continue;
+      std::vector<Direction> solution;
+      for (const auto& x : dir) solution.push_back(*x);
+      sub.solutions.push_back(std::move(solution));
+    }
+    model.subgraphs.push_back(std::move(sub));
+  }
+
+  // Poses: the instances of each part, in design then cage order.
+  for (const DecompositionPart& part : d.parts) {
+    PartPoses p;
+    p.part = part.id;
+    for (std::size_t di = 0; di < d.designs.size(); ++di) {
+      for (const DecomposedCage& c : d.designs[di].cages) {
+        if (c.part != part.id) continue;
+        p.designs.push_back(DesignId(static_cast<DesignId::value_type>(di)));
+        p.cages.push_back(c.id);
+      }
+    }
+    fill_poses(d, p);
+    model.parts.push_back(std::move(p));
+  }
+
+  SearchSpace& s = model.search;
+  s.g = model.subgraphs.size();
+  s.n = model.parts.size();
+  double sum_m = 0.0, sum_l = 0.0, log_m = 0.0, log_l = 0.0, log_free = 0.0;
+  std::vector<int> l_int;
+  for (const JointSubgraph& sub : model.subgraphs) {
+    s.m.push_back(sub.directions());
+    sum_m += static_cast<double>(sub.directions());
+    if (sub.directions() == 0) ++s.infeasible_subgraphs;
+    log_m += log10_of(sub.directions());
+  }
+  for (const PartPoses& p : model.parts) {
+    s.l.push_back(p.pose_choices());
+    l_int.push_back(static_cast<int>(p.pose_choices()));
+    sum_l += static_cast<double>(p.pose_choices());
+    log_l += log10_of(p.pose_choices());
+    log_free += p.log10_free_choices;
+  }
+  s.mean_m = s.g ? sum_m / static_cast<double>(s.g) : 0.0;
+  s.mean_l = s.n ? sum_l / static_cast<double>(s.n) : 0.0;
+  s.log10_space = log_m + log_l;
+  s.log10_paper = model.graph.log10_search_space(4, l_int);
+  s.log10_unassociated = log_m + log_free;
+  return model;
+}
+
+std::vector<std::string> check_joint_graph(const JointGraphModel& model, const Decomposition& d) {
+  std::vector<std::string> problems;
+  const auto problem = [&](std::string p) { problems.push_back(std::move(p)); };
+  // Every contact of every design is a connection of that design, between its two instances.
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const auto in_graph = model.graph.connections_in(DesignId(static_cast<DesignId::value_type>(di)));
+    for (std::size_t a = 0; a < dd.cages.size(); ++a) {
+      for (std::size_t b = a + 1; b < dd.cages.size(); ++b) {
+        if (!face_contact(dd.cages[a].box, dd.cages[b].box)) continue;
+        const auto found = std::find_if(in_graph.begin(), in_graph.end(), [&](const HalfJointConnection& c) {
+          return (c.instance_a.value == a && c.instance_b.value == b) ||
+                 (c.instance_a.value == b && c.instance_b.value == a);
+        });
+        if (found == in_graph.end()) {
+          problem(dd.design + ": contact " + dd.cages[a].label + " - " + dd.cages[b].label + " has no connection");
+          continue;
+        }
+        if (model.graph.part_of(found->a) != dd.cages[found->instance_a.value].part ||
+            model.graph.part_of(found->b) != dd.cages[found->instance_b.value].part)
+          problem(dd.design + ": connection " + dd.cages[a].label + " - " + dd.cages[b].label +
+                  " uses a half joint of another part");
+      }
+    }
+  }
+  // Each half joint on exactly one part, and listed by that part only.
+  std::vector<int> listed(model.graph.half_joint_count(), 0);
+  for (std::size_t p = 0; p < d.parts.size(); ++p) {
+    for (const HalfJointId h : model.graph.half_joints_of(PartId(static_cast<PartId::value_type>(p)))) {
+      ++listed[h.value];
+      if (model.graph.part_of(h).value != p) problem("half joint " + std::to_string(h.value) + " listed by a wrong part");
+    }
+  }
+  for (std::size_t h = 0; h < listed.size(); ++h)
+    if (listed[h] != 1) problem("half joint " + std::to_string(h) + " is on " + std::to_string(listed[h]) + " parts");
+  // The subgraphs partition the half joints, and each solution satisfies Eq. 3.
+  std::vector<int> covered(model.graph.half_joint_count(), 0);
+  for (const JointSubgraph& sub : model.subgraphs)
+    for (const HalfJointId h : sub.half_joints) ++covered[h.value];
+  for (std::size_t h = 0; h < covered.size(); ++h)
+    if (covered[h] != 1) problem("half joint " + std::to_string(h) + " is in " + std::to_string(covered[h]) + " subgraphs");
+  for (const JointSubgraph& sub : model.subgraphs) {
+    for (const auto& sol : sub.solutions) {
+      std::map<std::uint32_t, Direction> dir;
+      for (std::size_t t = 0; t < sub.half_joints.size(); ++t) dir[sub.half_joints[t].value] = sol[t];
+      for (const auto& list : model.connections) {
+        for (const DesignConnection& c : list) {
+          if (!dir.count(c.half_a.value)) continue;
+          if (!dir.count(c.half_b.value) || !satisfies(d, c, dir[c.half_a.value], dir[c.half_b.value]))
+            problem("a solution breaks Eq. 3 at " + d.designs[c.design.value].design + " " +
+                    d.designs[c.design.value].cages[c.cage_a.value].label + " - " +
+                    d.designs[c.design.value].cages[c.cage_b.value].label);
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace rif

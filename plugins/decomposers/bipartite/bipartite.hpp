@@ -35,8 +35,14 @@
 ///    pieces cannot all be matched is undone. Beyond the paper: stacks of up to
 ///    `max_split_pieces` cages (a piece is cut again: recursive split), and with
 ///    `partial_splits` a stack covering only part of Q, the rest staying a piece of its own,
-///    kept when that improves Eq. 2 without adding a common part. Then back to step 3 until
-///    nothing changes.
+///    kept when that improves Eq. 2 without adding a common part. Also beyond the paper, guided
+///    splits: Q is cut into pieces sized by two or more cages of another design that need not
+///    touch (each with Q's cross-section, their lengths adding up to Q's), Q first resized to
+///    their summed length when alpha allows; a Q already corresponded is cut with its whole
+///    class alike, and Q's symmetry partners are cut alike (mirrored) and their pieces matched
+///    with the most similar cages that accept them. This recovers boards the mesh union fused.
+///    A shrinking cage lets the neighbours standing on the strip it gives up slide beside it.
+///    Then back to step 3 until nothing changes.
 /// The `keep` runs with the best Eq. 2 objective (weights `weights`), distinct from each other,
 /// are kept (equal objectives: the run whose corresponded cages lie most alike in their designs
 /// first, then the lower run index) and post-processed: poses chosen and nearby joint locations

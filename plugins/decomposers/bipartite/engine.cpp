@@ -329,8 +329,11 @@ class Runner {
     double score = 0.0;
     // The axis the members are stacked across in their design.
     int k = 0;
+    // A guided split (beyond the paper): the members need not touch each other; axes[m] is the
+    // axis of member m's design along which it lies over Q's `ax`.
+    std::vector<int> axes;
     std::vector<int> key() const {
-      std::vector<int> k{d, q, ax, partial ? 1 : 0};
+      std::vector<int> k{d, q, ax, (partial ? 1 : 0) + (axes.empty() ? 0 : 2)};
       std::vector<std::pair<int, int>> m = members;
       std::sort(m.begin(), m.end());
       for (const auto& [e, p] : m) {
@@ -424,7 +427,7 @@ class Runner {
               merged[ax] = sum;
               if (face_iou(qs[u], qs[v], merged[u], merged[v]) <= sigma) continue;
               const double s = centred_iou(merged, qs);
-              SplitCandidate sc{d, q, ax, {}, false, s, st.k};
+              SplitCandidate sc{d, q, ax, {}, false, s, st.k, {}};
               for (int p : st.pieces) sc.members.emplace_back(st.design, p);
               if (st.pieces.size() >= 2 && s > sigma) {
                 out.push_back(std::move(sc));
@@ -439,6 +442,7 @@ class Runner {
         }
       }
     }
+    guided_candidates(out);
     out.erase(std::remove_if(out.begin(), out.end(),
                              [&](const SplitCandidate& c) {
                                const auto k = c.key();
@@ -447,6 +451,107 @@ class Runner {
                              }),
               out.end());
     return out;
+  }
+
+  // Guided splits (beyond the paper's step 4): an unmatched cage Q of design d and two or more
+  // cages of another design e, not necessarily touching each other, each with Q's cross-section
+  // across one of Q's axes (2D Eq. 1 above sigma, either in-plane turn) and shorter than Q
+  // along it, whose lengths add up to Q's (ratio above sigma): Q is cut into one piece per
+  // cage. This recovers boards the mesh union fused (a long rail that is two sticks of the
+  // other design, a divider running through shelves). Per Q, axis and design only the best few
+  // combinations are kept, cages without a partner first.
+  void guided_candidates(std::vector<SplitCandidate>& out) {
+    const double sigma = params_.sigma;
+    const int max_pieces = std::max(2, params_.max_split_pieces);
+    constexpr std::size_t kPerList = 24;
+    constexpr std::size_t kKeep = 6;
+    struct Option {
+      int p;
+      int k;
+      Length len;
+      double face;
+      bool single;
+    };
+    for (int d = 0; d < n_; ++d) {
+      for (int q : design(d).alive()) {
+        const Piece& qp = piece(d, q);
+        if (qp.extra) continue;
+        // A cage already corresponded is cut together with its whole class (every member alike),
+        // so that a fused board matched to a fused board of a third design is recovered too.
+        const PartClass& qc = cls(d, q);
+        const std::uint64_t mask = qc.designs;
+        bool first = true;
+        for (const Member& m : qc.members) {
+          if (m.design < d || (m.design == d && m.piece < q)) first = false;
+        }
+        if (!first) continue;
+        const Vec3i qs = qp.box.size();
+        for (int ax = 0; ax < 3; ++ax) {
+          const int u = ax == 0 ? 1 : 0;
+          const int v = ax == 2 ? 1 : 2;
+          for (int e = 0; e < n_; ++e) {
+            if ((mask >> e) & 1u) continue;
+            std::vector<Option> options;
+            for (int p : design(e).alive()) {
+              const Piece& pp = piece(e, p);
+              if (pp.extra) continue;
+              if (problem_.conflict(cls(e, p).designs, mask)) continue;
+              const Vec3i ps = pp.box.size();
+              Option best{p, -1, 0, 0.0, cls(e, p).members.size() == 1};
+              for (int k = 0; k < 3; ++k) {
+                if (ps[k] >= qs[ax]) continue;
+                const int k1 = k == 0 ? 1 : 0;
+                const int k2 = k == 2 ? 1 : 2;
+                const double f =
+                    std::max(face_iou(qs[u], qs[v], ps[k1], ps[k2]), face_iou(qs[u], qs[v], ps[k2], ps[k1]));
+                if (f > sigma && f > best.face) {
+                  best.k = k;
+                  best.len = ps[k];
+                  best.face = f;
+                }
+              }
+              if (best.k >= 0) options.push_back(best);
+            }
+            if (options.size() < 2) continue;
+            std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) {
+              if (a.single != b.single) return a.single;
+              return a.face > b.face;
+            });
+            if (options.size() > kPerList) options.resize(kPerList);
+            std::vector<SplitCandidate> found;
+            std::vector<std::size_t> chosen;
+            const std::function<void(std::size_t, Length, double)> pick = [&](std::size_t from, Length sum,
+                                                                            double face) {
+              if (chosen.size() >= 2) {
+                const double ratio = static_cast<double>(std::min(sum, qs[ax])) /
+                                     static_cast<double>(std::max(sum, qs[ax]));
+                const double s = ratio * face;
+                if (s > sigma) {
+                  SplitCandidate sc{d, q, ax, {}, false, s, 0, {}};
+                  for (std::size_t i : chosen) {
+                    sc.members.emplace_back(e, options[i].p);
+                    sc.axes.push_back(options[i].k);
+                  }
+                  found.push_back(std::move(sc));
+                }
+              }
+              if (static_cast<int>(chosen.size()) >= max_pieces) return;
+              for (std::size_t i = from; i < options.size(); ++i) {
+                if (static_cast<double>(sum + options[i].len) * sigma > static_cast<double>(qs[ax])) continue;
+                chosen.push_back(i);
+                pick(i + 1, sum + options[i].len, std::min(face, options[i].face));
+                chosen.pop_back();
+              }
+            };
+            pick(0, 0, 1.0);
+            std::stable_sort(found.begin(), found.end(),
+                             [](const SplitCandidate& a, const SplitCandidate& b) { return a.score > b.score; });
+            if (found.size() > kKeep) found.resize(kKeep);
+            for (auto& f : found) out.push_back(std::move(f));
+          }
+        }
+      }
+    }
   }
 
   // A point of design e in design d's frame through their step-1 alignment (unchanged when the
@@ -460,6 +565,46 @@ class Runner {
     std::array<double, 3> v{p[0] - a.ca[0], p[1] - a.ca[1], p[2] - a.ca[2]};
     v = turn(v, -a.turns);
     return {v[0] + a.cb[0], v[1] + a.cb[1], v[2] + a.cb[2]};
+  }
+
+  // Forms piece p of design d with the most similar cage of another design (Eq. 1 above sigma;
+  // ties by design and piece index) that accepts it; false when none does.
+  bool match_best(int d, int p) {
+    if (cls(d, p).members.size() != 1) return true;
+    const auto sorted_size = [](const Vec3i& e) {
+      std::array<double, 3> v{static_cast<double>(e.x), static_cast<double>(e.y), static_cast<double>(e.z)};
+      std::sort(v.begin(), v.end());
+      return v;
+    };
+    const auto x = sorted_size(piece(d, p).box.size());
+    std::vector<std::pair<double, std::pair<int, int>>> options;
+    for (int e = 0; e < n_; ++e) {
+      if (e == d) continue;
+      for (int r : design(e).alive()) {
+        if (piece(e, r).extra) continue;
+        if (problem_.conflict(cls(e, r).designs, std::uint64_t{1} << d)) continue;
+        const auto y = sorted_size(piece(e, r).box.size());
+        const double inter = std::min(x[0], y[0]) * std::min(x[1], y[1]) * std::min(x[2], y[2]);
+        const double uni = x[0] * x[1] * x[2] + y[0] * y[1] * y[2] - inter;
+        const double sc = uni > 0.0 ? inter / uni : 0.0;
+        if (sc > params_.sigma) options.push_back({-sc, {e, r}});
+      }
+    }
+    std::stable_sort(options.begin(), options.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& o : options) {
+      if (form(problem_, state_, d, p, o.second.first, o.second.second)) return true;
+    }
+    return false;
+  }
+
+  // The axis of a member's design along which it lies over Q's cut axis.
+  static int member_axis(const SplitCandidate& c, const std::pair<int, int>& m) {
+    if (c.axes.empty()) return c.k;
+    for (std::size_t i = 0; i < c.members.size(); ++i) {
+      if (c.members[i] == m) return c.axes[i];
+    }
+    return c.k;
   }
 
   // Carries out one split candidate: Q cut across `ax` into one piece per member, each as thick
@@ -477,8 +622,60 @@ class Runner {
     });
     const RunState snapshot = state_;
     const Terms before = terms(problem_, state_);
+    // Q's class (a guided split cuts every member alike).
+    const PartClass qclass = state_.classes[static_cast<std::size_t>(piece(c.d, c.q).cls)];
+    // A guided split cuts Q's unmatched symmetry partners alike (mirrored offsets), so that a
+    // symmetric pair of fused boards stays symmetric and keeps its contacts; each of their
+    // pieces is then matched with the most similar cage of another design that accepts it.
+    std::vector<std::pair<int, bool>> partners;
+    if (!c.axes.empty() && piece(c.d, c.q).group >= 0) {
+      const Piece& qp = piece(c.d, c.q);
+      for (int p : design(c.d).alive()) {
+        const Piece& pp = piece(c.d, p);
+        if (p == c.q || pp.extra || pp.group != qp.group || pp.cls == qp.cls) continue;
+        if (pp.box.size()[c.ax] != qp.box.size()[c.ax]) continue;
+        const std::uint8_t f = problem_.flip(c.d, qp.origin, pp.origin);
+        if (f == 0xFF) continue;
+        partners.emplace_back(p, ((f >> c.ax) & 1u) != 0);
+      }
+    }
+    std::array<int, 3> qperm{0, 1, 2};
+    for (const Member& m : qclass.members) {
+      if (m.design == c.d && m.piece == c.q) qperm = m.perm;
+    }
     for (int attempt = 0; attempt < 2; ++attempt) {
       if (attempt == 1) std::reverse(members.begin(), members.end());
+      for (const auto& [pp, reversed] : partners) {
+        (void)reversed;
+        // A partner already corresponded leaves its class first (the class keeps its others).
+        const int pc = piece(c.d, pp).cls;
+        if (state_.classes[static_cast<std::size_t>(pc)].members.size() > 1) {
+          PartClass& old = state_.classes[static_cast<std::size_t>(pc)];
+          old.members.erase(std::remove_if(old.members.begin(), old.members.end(),
+                                           [&](const Member& m) { return m.design == c.d && m.piece == pp; }),
+                            old.members.end());
+          old.designs &= ~(std::uint64_t{1} << c.d);
+          PartClass own;
+          own.size = piece(c.d, pp).box.size();
+          own.members.push_back(Member{c.d, pp, {0, 1, 2}});
+          own.designs = std::uint64_t{1} << c.d;
+          state_.designs[static_cast<std::size_t>(c.d)].pieces[static_cast<std::size_t>(pp)].cls =
+              static_cast<int>(state_.classes.size());
+          state_.classes.push_back(std::move(own));
+        }
+      }
+      // A guided split first brings Q (with its symmetry partners) to the members' summed
+      // length when that is within alpha of its reference, so that the cuts are exact.
+      if (!c.axes.empty() && qclass.members.size() == 1) {
+        Length total = 0;
+        for (const auto& m : members) total += piece(m.first, m.second).box.size()[member_axis(c, m)];
+        Vec3i want = piece(c.d, c.q).box.size();
+        if (want[c.ax] != total) {
+          want[c.ax] = total;
+          const Edit e = resize_edit(problem_, state_, c.d, c.q, want);
+          if (e.fail == FailKind::None) commit(state_, c.d, e);
+        }
+      }
       const Box qb = piece(c.d, c.q).box;
       const Length tq = qb.size()[c.ax];
       // -1 marks the remainder of a partial split.
@@ -486,7 +683,7 @@ class Runner {
       std::vector<Length> t;
       for (std::size_t k = 0; k < members.size(); ++k) {
         slot.push_back(static_cast<int>(k));
-        t.push_back(piece(members[k].first, members[k].second).box.size()[c.k]);
+        t.push_back(piece(members[k].first, members[k].second).box.size()[member_axis(c, members[k])]);
       }
       Length sum = std::accumulate(t.begin(), t.end(), Length{0});
       if (c.partial) {
@@ -527,13 +724,72 @@ class Runner {
         cur = hi;
       }
       pieces.push_back(cur);
+      // The other members of Q's class, cut at the same offsets along the matching axis.
+      std::vector<std::pair<int, std::vector<int>>> others;
+      bool others_ok = true;
+      for (const Member& m : qclass.members) {
+        if (m.design == c.d && m.piece == c.q) continue;
+        int a2 = -1;
+        for (int a = 0; a < 3; ++a) {
+          if (m.perm[static_cast<std::size_t>(a)] == qperm[static_cast<std::size_t>(c.ax)]) a2 = a;
+        }
+        const Box mb = piece(m.design, m.piece).box;
+        if (a2 < 0 || mb.size()[a2] != tq) {
+          others_ok = false;
+          break;
+        }
+        std::vector<int> mp;
+        int mc = m.piece;
+        Length mat = mb.min[a2];
+        for (std::size_t k = 0; k + 1 < cut.size(); ++k) {
+          mat += cut[k];
+          const auto [lo, hi] = split_piece(state_, m.design, mc, a2, mat);
+          mp.push_back(lo);
+          mc = hi;
+        }
+        mp.push_back(mc);
+        others.emplace_back(m.design, std::move(mp));
+      }
+      if (!others_ok) {
+        state_ = snapshot;
+        continue;
+      }
+      std::vector<std::vector<int>> partner_pieces;
+      for (const auto& [pp, reversed] : partners) {
+        std::vector<Length> pcut = cut;
+        if (reversed) std::reverse(pcut.begin(), pcut.end());
+        std::vector<int> mp;
+        int mc = pp;
+        Length mat = piece(c.d, pp).box.min[c.ax];
+        for (std::size_t k = 0; k + 1 < pcut.size(); ++k) {
+          mat += pcut[k];
+          const auto [lo, hi] = split_piece(state_, c.d, mc, c.ax, mat);
+          mp.push_back(lo);
+          mc = hi;
+        }
+        mp.push_back(mc);
+        partner_pieces.push_back(std::move(mp));
+      }
       std::size_t matched = 0;
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         if (slot[k] < 0) continue;
         const auto& m = members[static_cast<std::size_t>(slot[k])];
         if (form(problem_, state_, c.d, pieces[k], m.first, m.second)) ++matched;
       }
-      const bool full = !c.partial && matched == members.size();
+      std::size_t others_matched = 0;
+      std::size_t others_total = 0;
+      for (const auto& [od, op] : others) {
+        for (std::size_t k = 0; k < op.size(); ++k) {
+          ++others_total;
+          if (form(problem_, state_, c.d, pieces[k], od, op[k])) ++others_matched;
+        }
+      }
+      bool partners_ok = true;
+      for (const auto& mp : partner_pieces) {
+        for (int x : mp) partners_ok = partners_ok && match_best(c.d, x);
+      }
+      const bool full =
+          !c.partial && matched == members.size() && others_matched == others_total && partners_ok;
       bool keep = full;
       if (!keep && params_.partial_splits && matched > 0) {
         const Terms after = terms(problem_, state_);

@@ -378,8 +378,10 @@ struct Edit {
 /// touching a moving face is pushed or pulled with it, and (when `follow_flush`) a piece flush
 /// with a moving face follows it. Checks: no overlap, required contacts kept, cages on the floor
 /// stay there, translations within max_move, resized pieces within alpha of their reference.
+/// With `given_apart`, two pieces both in `changes` may move apart (a contact between them is
+/// then only checked when it is a required one).
 Edit propose_edit(const Problem& problem, const DesignState& design, int design_index,
-                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush);
+                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush, bool given_apart = false);
 
 /// Resizes `piece` to `size` (and its symmetry partners with it, mirrored), trying every
 /// anchoring of the changed sides and keeping the cheapest valid edit.

@@ -89,7 +89,7 @@ std::vector<int> DesignState::alive() const {
 }
 
 Edit propose_edit(const Problem& problem, const DesignState& design, int design_index,
-                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush) {
+                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush, bool given_apart) {
   const std::vector<Piece>& pieces = design.pieces;
   const std::size_t n = pieces.size();
   // Per-thread scratch: an edit is proposed thousands of times per run, and the runs go on
@@ -163,6 +163,11 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
       if (axis(t.normal) == ev.ax) {
         // The neighbour sits on the moving face when the contact normal points out of it.
         if ((sign(t.normal) > 0) != (ev.side == 1)) continue;
+        // Two pieces both given by the caller may part (their required contacts are checked
+        // below).
+        if (given_apart && state[static_cast<std::size_t>(ev.piece)] == 1 &&
+            state[static_cast<std::size_t>(t.other)] == 1)
+          continue;
         if (!require(t.other, ev.ax, 1 - ev.side, ev.delta, true)) {
           edit.fail = FailKind::BreaksSemantics;
           return edit;
@@ -322,6 +327,57 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
         break;
       }
       if (static_cast<int>(e.fail) > static_cast<int>(worst)) worst = e.fail;
+    }
+  }
+  // Beyond the paper: a cage that shrinks (on every changed axis) and carries neighbours on the
+  // strip it gives up lets them slide into the freed space: a neighbour touching it across
+  // another axis, wholly on the removed strip and flush with the new end, is moved across the
+  // cage's thickness so that it touches the new end instead (a side standing on a bottom board
+  // that was fused with the side's foot goes down to the floor beside the board).
+  bool shrinks = !changed.empty() && partners.empty();
+  for (int ax : changed) shrinks = shrinks && size[ax] < pc.box.size()[ax];
+  if (shrinks && best.cost == std::numeric_limits<double>::infinity()) {
+    for (int combo = 0; combo < combos; ++combo) {
+      std::array<int, 3> anchor{0, 0, 0};
+      int rest = combo;
+      for (int ax : changed) {
+        anchor[static_cast<std::size_t>(ax)] = rest % 3;
+        rest /= 3;
+      }
+      const Box nb = anchored(pc.box, size, anchor);
+      std::vector<std::pair<int, Box>> changes;
+      changes.emplace_back(piece, nb);
+      bool any = false;
+      for (const Touch& t : design.touches[static_cast<std::size_t>(piece)]) {
+        const int b = axis(t.normal);
+        if (std::find(changed.begin(), changed.end(), b) != changed.end()) continue;
+        const Box& ob = design.pieces[static_cast<std::size_t>(t.other)].box;
+        bool off = false;
+        bool flush = false;
+        for (int ax : changed) {
+          if (ob.max[ax] <= nb.min[ax] || ob.min[ax] >= nb.max[ax]) off = true;
+          if (ob.max[ax] == nb.min[ax] || ob.min[ax] == nb.max[ax]) flush = true;
+        }
+        if (!off) continue;
+        if (!flush) {
+          any = false;
+          break;
+        }
+        Box moved = ob;
+        const Length by = static_cast<Length>(-sign(t.normal)) * pc.box.size()[b];
+        moved.min[b] += by;
+        moved.max[b] += by;
+        changes.emplace_back(t.other, moved);
+        any = true;
+      }
+      if (!any) continue;
+      for (int follow = 1; follow >= 0; --follow) {
+        Edit e = propose_edit(problem, design, design_index, changes, follow == 1, true);
+        if (e.fail == FailKind::None) {
+          if (e.cost < best.cost) best = std::move(e);
+          break;
+        }
+      }
     }
   }
   if (best.cost == std::numeric_limits<double>::infinity()) {

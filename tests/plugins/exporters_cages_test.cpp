@@ -13,6 +13,7 @@
 
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/exporters/cages/cages.hpp"
+#include "rif/io/files.hpp"
 #include "rif/config/experiment.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/model/semantics.hpp"
@@ -29,7 +30,7 @@ using plugins::exporters::cages_obj;
 using plugins::exporters::cages_yaml;
 using plugins::exporters::semantics_yaml;
 using plugins::exporters::CagesExporter;
-using plugins::exporters::write_file_atomically;
+using io::write_file_atomically;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "rif/io/files.hpp"
 #include "rif/model/semantics.hpp"
 #include "rif/plugin/registry.hpp"
 
@@ -255,36 +256,6 @@ std::string cages_obj(const DesignCages& design, bool triangles) {
   return out;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " + ec.message());
-  }
-  fs::path temporary = target;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (out) {
-      out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      out.flush();
-    }
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      fs::remove(temporary, ec);
-      throw std::runtime_error("cannot write " + temporary.string() + ": " + reason);
-    }
-  }
-  // rename() replaces the target in one step on POSIX file systems: readers see the old file or
-  // the new one, never a mixture.
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
-  }
-}
 
 const config::Schema<CagesExporter::Options>& CagesExporter::schema() {
   static const config::Schema<Options> schema = [] {
@@ -311,9 +282,9 @@ void CagesExporter::run(pipeline::Context& ctx) {
   const CageSet& set = ctx.get<CageSet>();
   for (const DesignCages& design : set.designs) {
     const fs::path folder = design_folder(ctx.output_dir(), design.design);
-    write_file_atomically((folder / "cages.yaml").string(), cages_yaml(design, options_.contacts));
+    io::write_file_atomically((folder / "cages.yaml").string(), cages_yaml(design, options_.contacts));
     if (options_.obj) {
-      write_file_atomically((folder / "cages.obj").string(), cages_obj(design, options_.obj_faces == "triangles"));
+      io::write_file_atomically((folder / "cages.obj").string(), cages_obj(design, options_.obj_faces == "triangles"));
     }
     if (options_.semantics) {
       // Computed here from the cages rather than read from a "semantics" artifact: the file
@@ -322,7 +293,7 @@ void CagesExporter::run(pipeline::Context& ctx) {
       SemanticsOptions semantics_options;
       semantics_options.tolerance = tolerance;
       semantics_options.alignment_tolerance = tolerance;
-      write_file_atomically((folder / "semantics.yaml").string(),
+      io::write_file_atomically((folder / "semantics.yaml").string(),
                             semantics_yaml(design, compute_semantics(design, semantics_options), tolerance));
     }
     std::string written = "cages.yaml";

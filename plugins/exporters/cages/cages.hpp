@@ -99,9 +99,5 @@ std::string semantics_yaml(const DesignCages& design, const DesignSemantics& sem
 /// `triangles`). Whitespace in a label becomes '_' in its object name.
 std::string cages_obj(const DesignCages& design, bool triangles);
 
-/// Writes `text` to `path` atomically: to `path` + ".tmp" first, then renamed over `path`;
-/// creates missing parent folders. Throws std::runtime_error (naming the file) on failure, after
-/// removing the temporary file.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace rif::plugins::exporters

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "rif/io/files.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/plugin/registry.hpp"
 
@@ -64,34 +65,6 @@ std::string design_name(const Decomposition& d, DesignId id) {
   return id.valid() && id.value < d.designs.size() ? d.designs[id.value].design : std::string("?");
 }
 
-void write_atomically(const fs::path& target, const std::string& text) {
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw std::runtime_error("cannot create folder " + target.parent_path().string() + ": " + ec.message());
-  }
-  fs::path temporary = target;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (out) {
-      out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      out.flush();
-    }
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      fs::remove(temporary, ec);
-      throw std::runtime_error("cannot write " + temporary.string() + ": " + reason);
-    }
-  }
-  // A reader sees the old file or the new one, never half of one.
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
-  }
-}
 
 }  // namespace
 
@@ -311,10 +284,10 @@ void DecompositionExporter::run(pipeline::Context& ctx) {
   const Decomposition& d = ctx.get<Decomposition>();
   const fs::path folder(ctx.output_dir());
   const CageSet* input = ctx.has<CageSet>() ? &ctx.get<CageSet>() : nullptr;
-  write_atomically(folder / "decomposition.yaml", decomposition_yaml(d, options_.joints, input));
+  io::write_file_atomically((folder / "decomposition.yaml").string(), decomposition_yaml(d, options_.joints, input));
   std::string written = "decomposition.yaml";
   if (options_.markdown) {
-    write_atomically(folder / "decomposition.md", decomposition_markdown(d, ctx.config().name));
+    io::write_file_atomically((folder / "decomposition.md").string(), decomposition_markdown(d, ctx.config().name));
     written += " and decomposition.md";
   }
   ctx.info("exporters.decomposition: wrote " + written + " (" + std::to_string(d.stats.common_parts) +

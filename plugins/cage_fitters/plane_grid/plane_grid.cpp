@@ -385,25 +385,6 @@ std::string mm_text(double v) {
   return buffer;
 }
 
-std::string mesh_designs_only(const config::DesignInput& d) {
-  return "design '" + d.name + "' is given as cages: (boxes in YAML); " + std::string(kStage) +
-         " fits cages to meshes (mesh: FILE); use cage_fitters.yaml for designs given as cages";
-}
-
-// Reads one design's mesh, adding its problems to `diags` (located in the mesh file, prefixed
-// with the design) and returning nothing when it is bad.
-std::optional<io::MeshReadResult> read_design(const config::DesignInput& d, const std::string& units,
-                                              const std::string& path, config::Diagnostics& diags) {
-  try {
-    return io::read_mesh(d.source, units);
-  } catch (const config::ConfigError& e) {
-    for (const config::Diagnostic& diag : e.diagnostics()) {
-      diags.error(diag.mark, path, "design '" + d.name + "': " + diag.message);
-    }
-    return std::nullopt;
-  }
-}
-
 }  // namespace
 
 PlaneGridFit fit_plane_grid(const TriangleMesh& mesh, const PlaneGridCageFitter::Options& o) {
@@ -563,49 +544,15 @@ const config::Schema<PlaneGridCageFitter::Options>& PlaneGridCageFitter::schema(
 
 PlaneGridCageFitter::PlaneGridCageFitter(Options options) : options_(options) {}
 
-std::vector<std::string> PlaneGridCageFitter::needs() const { return {pipeline::kDesignsArtifact}; }
+std::string_view PlaneGridCageFitter::stage_name() const { return kStage; }
 
-std::vector<std::string> PlaneGridCageFitter::provides() const { return {CageSet::kArtifact}; }
-
-void PlaneGridCageFitter::validate(const pipeline::ValidationContext& check) const {
-  std::set<std::string> read;
-  for (const config::DesignInput& d : check.config.designs) {
-    if (d.source_key != "mesh") {
-      check.diags.error(d.source_mark.known() ? d.source_mark : d.mark, check.path, mesh_designs_only(d));
-      continue;
-    }
-    // A missing file was already reported by the experiment loader.
-    std::error_code ec;
-    if (d.source.empty() || !fs::is_regular_file(d.source, ec)) continue;
-    if (!read.insert(d.source).second) continue;
-    read_design(d, check.config.units, check.path, check.diags);
-  }
+DesignCages PlaneGridCageFitter::fit(const std::string& design, const TriangleMesh& mesh) const {
+  return plane_grid_cages(design, mesh, options_);
 }
 
-void PlaneGridCageFitter::run(pipeline::Context& ctx) {
-  config::Diagnostics diags;
-  CageSet set;
-  for (const config::DesignInput& d : ctx.config().designs) {
-    if (d.source_key != "mesh") {
-      diags.error(d.source_mark.known() ? d.source_mark : d.mark, kStage, mesh_designs_only(d));
-      continue;
-    }
-    std::optional<io::MeshReadResult> mesh = read_design(d, ctx.config().units, kStage, diags);
-    if (!mesh) continue;
-    for (const std::string& w : mesh->warnings) ctx.warn(std::string(kStage) + ": design '" + d.name + "': " + d.source + ": " + w);
-    DesignCages cages = plane_grid_cages(d.name, mesh->mesh, options_);
-    if (cages.cages.empty()) {
-      diags.error(config::SourceMark{d.source, 0, 0}, kStage,
-                  "design '" + d.name + "': no grid cell is inside the mesh (is it thinner than min_thickness = " +
-                      mm_text(options_.min_thickness) + " mm everywhere?)");
-      continue;
-    }
-    ctx.info(std::string(kStage) + ": " + d.name + ": " + std::to_string(cages.cages.size()) + " cages, " +
-             std::to_string(cages.contacts.size()) + " contacts");
-    set.designs.push_back(std::move(cages));
-  }
-  diags.throw_if_any();
-  ctx.put_value(std::move(set));
+std::string PlaneGridCageFitter::no_cages_message() const {
+  return "no grid cell is inside the mesh (is it thinner than min_thickness = " + mm_text(options_.min_thickness) +
+         " mm everywhere?)";
 }
 
 }  // namespace rif::plugins::cage_fitters

@@ -61,12 +61,13 @@
 #include "rif/geometry/mesh_query.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/pipeline/context.hpp"
+#include "rif/pipeline/mesh_cage_fitter.hpp"
 #include "rif/pipeline/stage.hpp"
 
 namespace rif::plugins::cage_fitters {
 
 /// The stage `cage_fitters.plane_grid` (see the file comment). Needs "designs", provides "cages".
-class PlaneGridCageFitter : public pipeline::Stage {
+class PlaneGridCageFitter : public pipeline::MeshCageFitter {
  public:
   /// The stage's options (`options:` of its pipeline entry).
   struct Options {
@@ -98,20 +99,14 @@ class PlaneGridCageFitter : public pipeline::Stage {
   /// A stage with checked options.
   explicit PlaneGridCageFitter(Options options);
 
-  /// Reads and fits every design and puts the CageSet. Throws config::ConfigError (exit code 2)
-  /// listing every design whose mesh is bad or whose fit found nothing inside.
-  void run(pipeline::Context& ctx) override;
-  /// {"designs"}.
-  std::vector<std::string> needs() const override;
-  /// {"cages"}.
-  std::vector<std::string> provides() const override;
-  /// Rejects designs given as `cages:` and reads every mesh, reporting its problems, so that
-  /// `rif validate` finds them.
-  void validate(const pipeline::ValidationContext& check) const override;
 
   /// The options the stage was made with.
   const Options& options() const { return options_; }
 
+ protected:
+  std::string_view stage_name() const override;
+  DesignCages fit(const std::string& design, const TriangleMesh& mesh) const override;
+  std::string no_cages_message() const override;
  private:
   Options options_;
 };

@@ -36,11 +36,6 @@ std::uint64_t steps(double extent, double voxel_size) {
   return n < 1 ? 1 : static_cast<std::uint64_t>(n);
 }
 
-std::string cages_designs_rejected(const config::DesignInput& d) {
-  return "design '" + d.name + "' is given as cages: (boxes in YAML); " + std::string(kStage) +
-         " fits cages to meshes (mesh: FILE); use cage_fitters.yaml for designs given as cages";
-}
-
 // The voxel-count problem for a mesh, or "" when it fits.
 std::string too_many(const BoundsD& bounds, const VoxelCageFitter::Options& o) {
   const std::uint64_t count = voxel_count(bounds, o.voxel_size);
@@ -51,18 +46,6 @@ std::string too_many(const BoundsD& bounds, const VoxelCageFitter::Options& o) {
          num(bounds.extent(0)) + " x " + num(bounds.extent(1)) + " x " + num(bounds.extent(2)) +
          " mm mesh, more than max_voxels = " + std::to_string(o.max_voxels) + "; use voxel_size >= " +
          num(suggested) + " or raise max_voxels";
-}
-
-std::optional<io::MeshReadResult> read_design(const config::DesignInput& d, const std::string& units,
-                                              const std::string& path, config::Diagnostics& diags) {
-  try {
-    return io::read_mesh(d.source, units);
-  } catch (const config::ConfigError& e) {
-    for (const config::Diagnostic& diag : e.diagnostics()) {
-      diags.error(diag.mark, path, "design '" + d.name + "': " + diag.message);
-    }
-    return std::nullopt;
-  }
 }
 
 }  // namespace
@@ -166,57 +149,17 @@ const config::Schema<VoxelCageFitter::Options>& VoxelCageFitter::schema() {
 
 VoxelCageFitter::VoxelCageFitter(Options options) : options_(options) {}
 
-std::vector<std::string> VoxelCageFitter::needs() const { return {pipeline::kDesignsArtifact}; }
+std::string_view VoxelCageFitter::stage_name() const { return kStage; }
 
-std::vector<std::string> VoxelCageFitter::provides() const { return {CageSet::kArtifact}; }
+std::string VoxelCageFitter::check_mesh(const TriangleMesh& mesh) const { return too_many(mesh_bounds(mesh), options_); }
 
-void VoxelCageFitter::validate(const pipeline::ValidationContext& check) const {
-  std::set<std::string> read;
-  for (const config::DesignInput& d : check.config.designs) {
-    if (d.source_key != "mesh") {
-      check.diags.error(d.source_mark.known() ? d.source_mark : d.mark, check.path, cages_designs_rejected(d));
-      continue;
-    }
-    std::error_code ec;
-    if (d.source.empty() || !fs::is_regular_file(d.source, ec)) continue;  // reported by the loader
-    if (!read.insert(d.source).second) continue;
-    const auto mesh = read_design(d, check.config.units, check.path, check.diags);
-    if (!mesh) continue;
-    if (const std::string problem = too_many(mesh_bounds(mesh->mesh), options_); !problem.empty()) {
-      check.diags.error(check.spec.options_mark.known() ? check.spec.options_mark : check.spec.mark, check.path,
-                        "design '" + d.name + "': " + problem);
-    }
-  }
+DesignCages VoxelCageFitter::fit(const std::string& design, const TriangleMesh& mesh) const {
+  return voxel_cages(design, mesh, options_);
 }
 
-void VoxelCageFitter::run(pipeline::Context& ctx) {
-  config::Diagnostics diags;
-  CageSet set;
-  for (const config::DesignInput& d : ctx.config().designs) {
-    if (d.source_key != "mesh") {
-      diags.error(d.source_mark.known() ? d.source_mark : d.mark, kStage, cages_designs_rejected(d));
-      continue;
-    }
-    const auto mesh = read_design(d, ctx.config().units, kStage, diags);
-    if (!mesh) continue;
-    for (const std::string& w : mesh->warnings) ctx.warn(std::string(kStage) + ": design '" + d.name + "': " + d.source + ": " + w);
-    if (const std::string problem = too_many(mesh_bounds(mesh->mesh), options_); !problem.empty()) {
-      diags.error(config::SourceMark{ctx.config().file, 0, 0}, kStage, "design '" + d.name + "': " + problem);
-      continue;
-    }
-    DesignCages cages = voxel_cages(d.name, mesh->mesh, options_);
-    if (cages.cages.empty()) {
-      diags.error(config::SourceMark{d.source, 0, 0}, kStage,
-                  "design '" + d.name + "': no voxel is inside the mesh (voxel_size = " + num(options_.voxel_size) +
-                      " mm; is the design thinner than half a voxel?)");
-      continue;
-    }
-    ctx.info(std::string(kStage) + ": " + d.name + ": " + std::to_string(cages.cages.size()) + " cages, " +
-             std::to_string(cages.contacts.size()) + " contacts");
-    set.designs.push_back(std::move(cages));
-  }
-  diags.throw_if_any();
-  ctx.put_value(std::move(set));
+std::string VoxelCageFitter::no_cages_message() const {
+  return "no voxel is inside the mesh (voxel_size = " + num(options_.voxel_size) +
+         " mm; is the design thinner than half a voxel?)";
 }
 
 }  // namespace rif::plugins::cage_fitters

@@ -34,12 +34,13 @@
 #include "rif/geometry/mesh_query.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/pipeline/context.hpp"
+#include "rif/pipeline/mesh_cage_fitter.hpp"
 #include "rif/pipeline/stage.hpp"
 
 namespace rif::plugins::cage_fitters {
 
 /// The stage `cage_fitters.voxel` (see the file comment). Needs "designs", provides "cages".
-class VoxelCageFitter : public pipeline::Stage {
+class VoxelCageFitter : public pipeline::MeshCageFitter {
  public:
   /// The stage's options (`options:` of its pipeline entry).
   struct Options {
@@ -59,20 +60,15 @@ class VoxelCageFitter : public pipeline::Stage {
   /// A stage with checked options.
   explicit VoxelCageFitter(Options options);
 
-  /// Reads and fits every design and puts the CageSet. Throws config::ConfigError (exit code 2)
-  /// listing every design whose mesh is bad or needs too many voxels.
-  void run(pipeline::Context& ctx) override;
-  /// {"designs"}.
-  std::vector<std::string> needs() const override;
-  /// {"cages"}.
-  std::vector<std::string> provides() const override;
-  /// Rejects designs given as `cages:`, reads every mesh and checks its voxel count, so that
-  /// `rif validate` finds the problems.
-  void validate(const pipeline::ValidationContext& check) const override;
 
   /// The options the stage was made with.
   const Options& options() const { return options_; }
 
+ protected:
+  std::string_view stage_name() const override;
+  DesignCages fit(const std::string& design, const TriangleMesh& mesh) const override;
+  std::string no_cages_message() const override;
+  std::string check_mesh(const TriangleMesh& mesh) const override;
  private:
   Options options_;
 };

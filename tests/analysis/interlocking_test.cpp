@@ -59,6 +59,9 @@ TEST(Interlocking, ThreePartLigHasOneKey) {
 
 // Flipping the A-B joint to -z makes A slide -z relative to both K and B: A becomes a second key,
 // and with K as the only key the assembly no longer interlocks ({A} moves alone along -z).
+// (With keys = every part that can move alone, a 3-part assembly always passes the multi-key
+// test: any split of three parts has a single part on one side, which is then a key. So the
+// flipped case is judged against the single key K the design intends.)
 TEST(Interlocking, FlippedJointBreaksSingleKeyInterlocking) {
   const Assembly a = synthetic::lig3(/*flip_ab=*/true);
   ASSERT_TRUE(validate(a).empty());

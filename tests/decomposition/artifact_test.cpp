@@ -6,17 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "support/fixtures.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "rif/model/decomposition.hpp"
 
 namespace rif {
 namespace {
 
-constexpr Length mm(double v) { return static_cast<Length>(v * 1000.0); }
-
-Box box(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return Box{{mm(x0), mm(y0), mm(z0)}, {mm(x1), mm(y1), mm(z1)}};
-}
+using test::mm;
+using test::box;
 
 TEST(Similarity, EqualUpToAxisPermutationIsOne) {
   std::array<int, 3> perm{};

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/fixtures.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "rif/config/diagnostics.hpp"
@@ -18,21 +19,11 @@
 namespace rif {
 namespace {
 
+using test::mm;
+using test::box;
+using test::design;
+
 using Options = plugins::decomposers::BipartiteDecomposer::Options;
-
-constexpr Length mm(double v) { return static_cast<Length>(v * 1000.0); }
-
-Box box(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return Box{{mm(x0), mm(y0), mm(z0)}, {mm(x1), mm(y1), mm(z1)}};
-}
-
-DesignCages design(const std::string& name, const std::vector<std::pair<std::string, Box>>& cages) {
-  std::vector<Cage> list;
-  for (const auto& [label, b] : cages) list.push_back(Cage{CageId{}, label, b});
-  DesignCages d = make_design_cages(name, std::move(list));
-  EXPECT_TRUE(validate_cages(d).empty()) << name;
-  return d;
-}
 
 DesignCages load(const std::string& name) {
   config::Diagnostics diags;

@@ -2,6 +2,7 @@
 // the demo experiment end to end (files written, warnings given), the command line, and the
 // configuration errors the stage reports.
 
+#include "support/fixtures.hpp"
 #include "rif/pipeline/pipeline.hpp"
 
 #include <gtest/gtest.h>
@@ -25,20 +26,9 @@
 namespace rif {
 namespace {
 
+using test::builtin_registry;
+
 namespace fs = std::filesystem;
-
-Registry builtin_registry() {
-  Registry registry;
-  plugins::register_all(registry);
-  return registry;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(DecompositionPipeline, StagesAreRegisteredWithDocumentedOptions) {
   const Registry registry = builtin_registry();
@@ -102,7 +92,7 @@ TEST(DecompositionPipeline, DemoExperimentRunsAndWritesTheReport) {
   EXPECT_EQ(y["unmatched"].size(), d.unmatched.size());
   EXPECT_FALSE(y["unmatched"][0]["reason"].as<std::string>().empty());
   EXPECT_EQ(y["alternatives"].size(), d.alternatives.size());
-  const std::string md = slurp(out + "/decomposition.md");
+  const std::string md = test::read_text(out + "/decomposition.md");
   EXPECT_NE(md.find("| common parts (#C) | " + std::to_string(d.stats.common_parts) + " |"), std::string::npos);
   EXPECT_NE(md.find("## chair"), std::string::npos);
   EXPECT_NE(md.find("## Unmatched cages"), std::string::npos);
@@ -124,7 +114,7 @@ TEST(DecompositionPipeline, ThreadCountDoesNotChangeTheWrittenResult) {
     const test::CommandResult r = test::run_rif("run " + test::source_path("configs/experiments/decomp_demo.yaml") +
                                                 " -o " + out + " --quiet --threads " + threads);
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    std::string text = slurp(out + "/decomposition.yaml");
+    std::string text = test::read_text(out + "/decomposition.yaml");
     // Everything but the wall-clock time.
     const auto at = text.find("  seconds: ");
     text.erase(at, text.find('\n', at) - at);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/fixtures.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "plugins/joints/mortise_tenon/mortise_tenon.hpp"
@@ -20,11 +21,8 @@
 namespace rif {
 namespace {
 
-constexpr Length mm(double v) { return static_cast<Length>(v * 1000.0); }
-
-Box box(double x0, double y0, double z0, double x1, double y1, double z1) {
-  return Box{{mm(x0), mm(y0), mm(z0)}, {mm(x1), mm(y1), mm(z1)}};
-}
+using test::mm;
+using test::box;
 
 Vec3i abs3(const Vec3i& v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
 

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/fixtures.hpp"
 #include "rif/config/diagnostics.hpp"
 #include "rif/config/experiment.hpp"
 #include "rif/model/cages.hpp"
@@ -23,20 +24,9 @@
 namespace rif {
 namespace {
 
+using test::builtin_registry;
+
 namespace fs = std::filesystem;
-
-Registry builtin_registry() {
-  Registry registry;
-  plugins::register_all(registry);
-  return registry;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kMeshMessage =
     "design 'lamp' is given as a mesh; cage_fitters.yaml reads only designs given as cages: (boxes in YAML), and "
@@ -122,7 +112,7 @@ TEST(CagesPipeline, ValidationReportsMeshDesignsAndBadCageFilesTogether) {
 
 TEST(CagesPipeline, ExporterNeedsCages) {
   const std::string dir = test::scratch_dir("pipeline-needs");
-  std::ofstream(dir + "/tiny.yaml") << slurp(test::source_path("tests/data/cages/tiny.yaml"));
+  std::ofstream(dir + "/tiny.yaml") << test::read_text(test::source_path("tests/data/cages/tiny.yaml"));
   std::ofstream(dir + "/x.yaml") << "name: x\n"
                                     "designs: [{ name: tiny, cages: tiny.yaml }]\n"
                                     "pipeline:\n"
@@ -143,12 +133,12 @@ TEST(CagesPipeline, RunRereadsAndRejectsChangedFiles) {
   // The stage checks again when it runs: a file broken after validation is still caught.
   const std::string dir = test::scratch_dir("pipeline-reread");
   const std::string cages = dir + "/tiny.yaml";
-  std::ofstream(cages) << slurp(test::source_path("tests/data/cages/tiny.yaml"));
+  std::ofstream(cages) << test::read_text(test::source_path("tests/data/cages/tiny.yaml"));
   std::ofstream(dir + "/x.yaml") << "name: x\ndesigns: [{ name: tiny, cages: tiny.yaml }]\n"
                                     "pipeline: [{ type: cage_fitters.yaml }]\n";
   const Registry registry = builtin_registry();
   pipeline::Prepared prepared = pipeline::prepare(dir + "/x.yaml", {}, registry);
-  std::ofstream(cages) << slurp(test::source_path("tests/data/cages/bad_duplicate.yaml"));
+  std::ofstream(cages) << test::read_text(test::source_path("tests/data/cages/bad_duplicate.yaml"));
   pipeline::RunOptions options;
   options.output_dir = dir + "/out";
   pipeline::Context ctx(prepared.config, options);
@@ -179,7 +169,7 @@ CliResult run_cli(const std::string& args, const std::string& scratch) {
                               "/stdout.txt' 2> '" + err_file + "'";
   const int status = std::system(command.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err_file);
+  r.err = test::read_text(err_file);
   return r;
 }
 
@@ -193,7 +183,7 @@ TEST(CagesCli, RunWritesTheDemoFiles) {
     EXPECT_TRUE(fs::is_regular_file(out + "/designs/" + design + "/cages.yaml")) << design;
     EXPECT_TRUE(fs::is_regular_file(out + "/designs/" + design + "/cages.obj")) << design;
   }
-  EXPECT_NE(slurp(out + "/designs/chair/cages.obj").find("o seat\n"), std::string::npos);
+  EXPECT_NE(test::read_text(out + "/designs/chair/cages.obj").find("o seat\n"), std::string::npos);
 }
 
 TEST(CagesCli, ValidateRejectsABadConfigWithLocatedMessages) {

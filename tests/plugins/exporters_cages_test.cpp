@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/fixtures.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/exporters/cages/cages.hpp"
 #include "rif/io/files.hpp"
@@ -31,13 +32,6 @@ using plugins::exporters::cages_yaml;
 using plugins::exporters::semantics_yaml;
 using plugins::exporters::CagesExporter;
 using io::write_file_atomically;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 DesignCages tiny() {
   config::Diagnostics diags;
@@ -265,7 +259,7 @@ TEST(CagesExporter, WritesTheChairsSemantics) {
             (std::vector<std::string>{"side_left", "seat", "back_lower", "back_upper"}));
 
   // The file is exactly what the functions give for these cages.
-  EXPECT_EQ(slurp(out + "/designs/chair/semantics.yaml"), semantics_yaml(chair, compute_semantics(chair), 0));
+  EXPECT_EQ(test::read_text(out + "/designs/chair/semantics.yaml"), semantics_yaml(chair, compute_semantics(chair), 0));
 }
 
 TEST(CagesExporter, SemanticsFileHandlesEmptyListsHalfPlanesAndTurns) {
@@ -333,13 +327,13 @@ TEST(CagesExporter, AtomicWriteReplacesAndCleansUp) {
   const std::string path = dir + "/sub/file.txt";
   write_file_atomically(path, "first\n");
   write_file_atomically(path, "second\n");
-  EXPECT_EQ(slurp(path), "second\n");
+  EXPECT_EQ(test::read_text(path), "second\n");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
   // A parent that is a file cannot hold the output: a clear error, and no temporary left.
   const std::string blocked = dir + "/sub/file.txt/inner.txt";
   EXPECT_THROW(write_file_atomically(blocked, "x"), std::runtime_error);
-  EXPECT_EQ(slurp(path), "second\n");
+  EXPECT_EQ(test::read_text(path), "second\n");
 }
 
 }  // namespace

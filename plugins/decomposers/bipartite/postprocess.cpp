@@ -383,6 +383,24 @@ void merge_joints(const Problem& problem, RunState& state) {
   }
 }
 
+// Completes a connector candidate `x` along axis v (centred on the contact rectangle, at most
+// `side` long) and says whether it is usable: proper, clear of every live piece, and touching
+// both boards it joins.
+bool fits_connector(Box& x, int v, const Box& rectangle, Length side, const DesignState& ds, const Box& A,
+                    const Box& B) {
+  const Length r0 = rectangle.min[v];
+  const Length r1 = rectangle.max[v];
+  const Length len = std::min(side, r1 - r0);
+  if (len <= 0) return false;
+  x.min[v] = r0 + (r1 - r0 - len) / 2;
+  x.max[v] = x.min[v] + len;
+  if (!x.is_proper()) return false;
+  for (const Piece& pc : ds.pieces) {
+    if (pc.alive && pc.box.overlaps_interior(x)) return false;
+  }
+  return face_contact(x, A) && face_contact(x, B);
+}
+
 // A connector touching both a and b (a 3-cycle with them): a cube as thick as the thinner of
 // the two, set in the corner where one of them reaches past the other, or across the seam of
 // two that meet flush; overlapping nothing.
@@ -421,21 +439,7 @@ Box connector(const DesignState& ds, int a, int b) {
           x.min[u] = P.min[u] - w;
           x.max[u] = P.min[u];
         }
-        const Length r0 = contact->rectangle.min[v];
-        const Length r1 = contact->rectangle.max[v];
-        const Length len = std::min(side, r1 - r0);
-        if (len <= 0) continue;
-        x.min[v] = r0 + (r1 - r0 - len) / 2;
-        x.max[v] = x.min[v] + len;
-        if (!x.is_proper()) continue;
-        bool clear = true;
-        for (const Piece& pc : ds.pieces) {
-          if (pc.alive && pc.box.overlaps_interior(x)) {
-            clear = false;
-            break;
-          }
-        }
-        if (clear && face_contact(x, A) && face_contact(x, B)) return x;
+        if (fits_connector(x, v, contact->rectangle, side, ds, A, B)) return x;
       }
     }
   }
@@ -456,21 +460,7 @@ Box connector(const DesignState& ds, int a, int b) {
       x.max[na] = s > 0 ? plane + hb : plane + ha;
       x.min[u] = su > 0 ? fa : fa - side;
       x.max[u] = su > 0 ? fa + side : fa;
-      const Length r0 = contact->rectangle.min[v];
-      const Length r1 = contact->rectangle.max[v];
-      const Length len = std::min(side, r1 - r0);
-      if (len <= 0) continue;
-      x.min[v] = r0 + (r1 - r0 - len) / 2;
-      x.max[v] = x.min[v] + len;
-      if (!x.is_proper()) continue;
-      bool clear = true;
-      for (const Piece& pc : ds.pieces) {
-        if (pc.alive && pc.box.overlaps_interior(x)) {
-          clear = false;
-          break;
-        }
-      }
-      if (clear && face_contact(x, A) && face_contact(x, B)) return x;
+      if (fits_connector(x, v, contact->rectangle, side, ds, A, B)) return x;
     }
   }
   return Box{};

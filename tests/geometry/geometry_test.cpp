@@ -84,3 +84,16 @@ TEST(Box, SweptPath) {
 
 }  // namespace
 }  // namespace rif
+
+namespace rif {
+namespace {
+
+TEST(Box, PatchIouOnAPlane) {
+  const Box a{{0, 0, 5}, {10, 10, 5}};
+  EXPECT_DOUBLE_EQ(patch_iou(a, a, 2), 1.0);
+  EXPECT_DOUBLE_EQ(patch_iou(a, Box{{5, 0, 5}, {15, 10, 5}}, 2), 50.0 / 150.0);
+  EXPECT_DOUBLE_EQ(patch_iou(a, Box{{20, 0, 5}, {30, 10, 5}}, 2), 0.0);
+}
+
+}  // namespace
+}  // namespace rif

@@ -89,6 +89,22 @@ bool in_swept_path(const Box& moving, Direction d, const Box& obstacle) {
   return sign(d) > 0 ? obstacle.max[ax] > moving.min[ax] : obstacle.min[ax] < moving.max[ax];
 }
 
+double patch_iou(const Box& a, const Box& b, int flat_axis) {
+  double inter = 1.0;
+  double area_a = 1.0;
+  double area_b = 1.0;
+  for (int ax = 0; ax < 3; ++ax) {
+    if (ax == flat_axis) continue;
+    const Length lo = std::max(a.min[ax], b.min[ax]);
+    const Length hi = std::min(a.max[ax], b.max[ax]);
+    inter *= hi > lo ? static_cast<double>(hi - lo) : 0.0;
+    area_a *= static_cast<double>(a.max[ax] - a.min[ax]);
+    area_b *= static_cast<double>(b.max[ax] - b.min[ax]);
+  }
+  const double uni = area_a + area_b - inter;
+  return uni > 0.0 ? inter / uni : 0.0;
+}
+
 std::string to_string(const Box& b) { return "[" + to_string(b.min) + ", " + to_string(b.max) + "]"; }
 
 // ---------------------------------------------------------------------------------------------

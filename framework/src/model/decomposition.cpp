@@ -25,23 +25,6 @@ Box intersect(const Box& a, const Box& b) {
   return r;
 }
 
-// Area-based IoU of two flat patches on the same plane (the flat axis is ignored).
-double patch_iou(const Box& a, const Box& b, int flat_axis) {
-  double inter = 1.0;
-  double area_a = 1.0;
-  double area_b = 1.0;
-  for (int ax = 0; ax < 3; ++ax) {
-    if (ax == flat_axis) continue;
-    const Length lo = std::max(a.min[ax], b.min[ax]);
-    const Length hi = std::min(a.max[ax], b.max[ax]);
-    inter *= hi > lo ? static_cast<double>(hi - lo) : 0.0;
-    area_a *= static_cast<double>(a.max[ax] - a.min[ax]);
-    area_b *= static_cast<double>(b.max[ax] - b.min[ax]);
-  }
-  const double uni = area_a + area_b - inter;
-  return uni > 0.0 ? inter / uni : 0.0;
-}
-
 std::string design_ref(const DecomposedDesign& d) { return "design '" + d.design + "'"; }
 
 std::string cage_ref(const DecomposedCage& c) { return "cage '" + c.label + "'"; }

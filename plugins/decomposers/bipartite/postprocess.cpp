@@ -104,22 +104,6 @@ struct Conn {
   Box rect;
 };
 
-double patch_iou(const Box& a, const Box& b, int flat) {
-  double inter = 1.0;
-  double aa = 1.0;
-  double ab = 1.0;
-  for (int ax = 0; ax < 3; ++ax) {
-    if (ax == flat) continue;
-    const Length lo = std::max(a.min[ax], b.min[ax]);
-    const Length hi = std::min(a.max[ax], b.max[ax]);
-    inter *= hi > lo ? static_cast<double>(hi - lo) : 0.0;
-    aa *= static_cast<double>(a.max[ax] - a.min[ax]);
-    ab *= static_cast<double>(b.max[ax] - b.min[ax]);
-  }
-  const double uni = aa + ab - inter;
-  return uni > 0.0 ? inter / uni : 0.0;
-}
-
 // The connections of piece p of design d when its part is posed by `pose`.
 void connections_of(const RunState& state, std::size_t d, int p, const Transform& pose, std::vector<Conn>& out) {
   const DesignState& ds = state.designs[d];

@@ -46,6 +46,10 @@ std::optional<BoxContact> face_contact(const Box& a, const Box& b);
 /// meet the interior of `obstacle`: the obstacle lies in the swept path.
 bool in_swept_path(const Box& moving, Direction d, const Box& obstacle);
 
+/// Area-based intersection over union of two flat patches lying on the same plane: the extent
+/// along `flat_axis` is ignored. 0 when either has no area.
+double patch_iou(const Box& a, const Box& b, int flat_axis);
+
 /// "[[x0, y0, z0], [x1, y1, z1]]".
 std::string to_string(const Box& b);
 

@@ -1,3 +1,4 @@
+#include "rif/graph/disjoint_sets.hpp"
 #include "rif/model/cages.hpp"
 
 #include <algorithm>
@@ -51,22 +52,6 @@ std::string cage_name(const Cage& c, std::size_t position) {
   return out;
 }
 
-// Union-find over cage positions, with path halving; small enough to keep here rather than
-// pull in a graph library for one connected-components pass.
-struct Pieces {
-  std::vector<std::size_t> parent;
-  explicit Pieces(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t root(std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void join(std::size_t a, std::size_t b) {
-    a = root(a);
-    b = root(b);
-    // The smaller index stays the root so that pieces come out ordered by their first cage.
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 }  // namespace
 
@@ -192,7 +177,7 @@ std::vector<CageProblem> validate_cages(const DesignCages& design) {
 
 std::vector<std::vector<CageId>> contact_pieces(const DesignCages& design) {
   const std::size_t n = design.cages.size();
-  Pieces pieces(n);
+  DisjointSets pieces(n);
   for (const CageContact& c : design.contacts) {
     if (c.a.valid() && c.b.valid() && c.a.value < n && c.b.value < n) pieces.join(c.a.value, c.b.value);
   }

@@ -1,3 +1,4 @@
+#include "rif/graph/disjoint_sets.hpp"
 #include "rif/model/semantics.hpp"
 
 #include <algorithm>
@@ -82,21 +83,6 @@ std::vector<CageId> match_images(const std::vector<Cage>& cages, const Symmetry&
   return image;
 }
 
-// Union-find over cage positions; the smaller index stays the root so that orbits come out
-// ordered by their first cage without another sort.
-struct Orbits {
-  std::vector<std::size_t> parent;
-  explicit Orbits(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
-  std::size_t root(std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void join(std::size_t a, std::size_t b) {
-    a = root(a);
-    b = root(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 void find_symmetries(const DesignCages& design, const SemanticsOptions& options, DesignSemantics& out) {
   if (design.cages.empty()) return;
@@ -118,7 +104,7 @@ void find_symmetries(const DesignCages& design, const SemanticsOptions& options,
   if (options.half_turn && !(mirror_x && mirror_y)) try_symmetry(SymmetryKind::HalfTurn, 2);
 
   const std::size_t n = design.cages.size();
-  Orbits orbits(n);
+  DisjointSets orbits(n);
   for (const Symmetry& s : out.symmetries) {
     for (std::size_t i = 0; i < n; ++i) orbits.join(i, s.image[i].value);
   }

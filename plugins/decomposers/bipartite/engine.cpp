@@ -714,16 +714,22 @@ class Runner {
         used += cut[k];
       }
       if (cut.back() <= 0) continue;
-      std::vector<int> pieces;
-      int cur = c.q;
-      Length at = qb.min[c.ax];
-      for (std::size_t k = 0; k + 1 < cut.size(); ++k) {
-        at += cut[k];
-        const auto [lo, hi] = split_piece(state_, c.d, cur, c.ax, at);
-        pieces.push_back(lo);
-        cur = hi;
-      }
-      pieces.push_back(cur);
+      // Cuts a piece into consecutive lengths `lengths` along `axis`, from its low end: the pieces
+      // in order.
+      const auto cut_into = [this](int design, int first, int axis, const std::vector<Length>& lengths) {
+        std::vector<int> out;
+        int rest = first;
+        Length at = piece(design, first).box.min[axis];
+        for (std::size_t k = 0; k + 1 < lengths.size(); ++k) {
+          at += lengths[k];
+          const auto [lo, hi] = split_piece(state_, design, rest, axis, at);
+          out.push_back(lo);
+          rest = hi;
+        }
+        out.push_back(rest);
+        return out;
+      };
+      const std::vector<int> pieces = cut_into(c.d, c.q, c.ax, cut);
       // The other members of Q's class, cut at the same offsets along the matching axis.
       std::vector<std::pair<int, std::vector<int>>> others;
       bool others_ok = true;
@@ -738,17 +744,7 @@ class Runner {
           others_ok = false;
           break;
         }
-        std::vector<int> mp;
-        int mc = m.piece;
-        Length mat = mb.min[a2];
-        for (std::size_t k = 0; k + 1 < cut.size(); ++k) {
-          mat += cut[k];
-          const auto [lo, hi] = split_piece(state_, m.design, mc, a2, mat);
-          mp.push_back(lo);
-          mc = hi;
-        }
-        mp.push_back(mc);
-        others.emplace_back(m.design, std::move(mp));
+        others.emplace_back(m.design, cut_into(m.design, m.piece, a2, cut));
       }
       if (!others_ok) {
         state_ = snapshot;
@@ -758,17 +754,7 @@ class Runner {
       for (const auto& [pp, reversed] : partners) {
         std::vector<Length> pcut = cut;
         if (reversed) std::reverse(pcut.begin(), pcut.end());
-        std::vector<int> mp;
-        int mc = pp;
-        Length mat = piece(c.d, pp).box.min[c.ax];
-        for (std::size_t k = 0; k + 1 < pcut.size(); ++k) {
-          mat += pcut[k];
-          const auto [lo, hi] = split_piece(state_, c.d, mc, c.ax, mat);
-          mp.push_back(lo);
-          mc = hi;
-        }
-        mp.push_back(mc);
-        partner_pieces.push_back(std::move(mp));
+        partner_pieces.push_back(cut_into(c.d, pp, c.ax, pcut));
       }
       std::size_t matched = 0;
       for (std::size_t k = 0; k < pieces.size(); ++k) {

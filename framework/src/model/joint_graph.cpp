@@ -77,7 +77,18 @@ void fill_poses(const Decomposition& d, PartPoses& p) {
 }  // namespace
 
 JointGraphModel build_joint_graph(const Decomposition& d, const JointType* joint_type) {
+  if (!joint_type) return build_joint_graph(d, std::vector<JointCatalogEntry>{});
+  return build_joint_graph(d, std::vector<JointCatalogEntry>{{"joint", joint_type}});
+}
+
+JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<JointCatalogEntry>& catalog) {
   JointGraphModel model;
+  std::vector<const JointType*> joint_types;
+  for (const JointCatalogEntry& e : catalog) {
+    if (!e.type) throw std::invalid_argument("build_joint_graph: joint type '" + e.name + "' is null");
+    model.joint_types.push_back(e.name);
+    joint_types.push_back(e.type);
+  }
   std::map<UseKey, HalfJointId> by_use;
 
   // Half joints: one per merged location, numbered part by part so that a part's half joints
@@ -119,9 +130,15 @@ JointGraphModel build_joint_graph(const Decomposition& d, const JointType* joint
         c.part_a = dd.cages[a].part;
         c.part_b = dd.cages[b].part;
         c.normal = contact->normal;
-        if (joint_type) {
-          if (const auto ctx = make_joint_context(dd.cages[a].box, dd.cages[b].box))
-            c.allowed = joint_type->free_directions(*ctx);
+        if (!joint_types.empty()) {
+          const auto ctx = make_joint_context(dd.cages[a].box, dd.cages[b].box);
+          bool any[6] = {false, false, false, false, false, false};
+          for (const JointType* t : joint_types) {
+            c.allowed_by_type.push_back(ctx ? t->free_directions(*ctx) : std::vector<Direction>{});
+            for (Direction dir : c.allowed_by_type.back()) any[index(dir)] = true;
+          }
+          for (Direction dir : kAllDirections)
+            if (any[index(dir)]) c.allowed.push_back(dir);
         } else {
           for (Direction dir : kAllDirections)
             if (dir != c.normal) c.allowed.push_back(dir);
@@ -186,9 +203,27 @@ JointGraphModel build_joint_graph(const Decomposition& d, const JointType* joint
         }
       }
       if (!ok) continue;
+      // One type for the whole subgraph: a half joint mates with every partner it has, so all
+      // of them must be cut as the same kind of joint.
+      std::optional<std::size_t> type;
+      for (std::size_t t = 0; t < joint_types.size() && !type; ++t) {
+        bool fits = true;
+        for (const HalfJointId h : members) {
+          for (const auto& [c, at_a] : incident[h.value]) {
+            if (!at_a) continue;
+            const Direction wa = d.designs[c->design.value].cages[c->cage_a.value].pose.rotation.apply(
+                *dir[slot[c->half_a.value]]);
+            const auto& list = c->allowed_by_type[t];
+            if (std::find(list.begin(), list.end(), wa) == list.end()) fits = false;
+          }
+        }
+        if (fits) type = t;
+      }
+      if (!joint_types.empty() && !type) continue;
       std::vector<Direction> solution;
       for (const auto& x : dir) solution.push_back(*x);
       sub.solutions.push_back(std::move(solution));
+      if (type) sub.types.push_back(*type);
     }
     model.subgraphs.push_back(std::move(sub));
   }

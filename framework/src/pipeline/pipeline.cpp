@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "rif/config/constraints.hpp"
+
 namespace rif::pipeline {
 
 bool is_stage_kind(PluginKind kind) { return kind != PluginKind::Joint && kind != PluginKind::Connection; }
@@ -27,6 +29,9 @@ Prepared prepare(const std::string& config_path, const std::vector<std::string>&
 Pipeline Pipeline::build(const config::ExperimentConfig& config, const Registry& registry,
                          config::Diagnostics& diags) {
   Pipeline pipeline;
+  // The constraints are checked here, for every experiment, so that a mistake in them is an
+  // error even when no stage reads them yet.
+  (void)config::load_functional_stability(config, diags);
 
   // What is available to the next stage. The designs come from the config itself.
   std::set<std::string> available;

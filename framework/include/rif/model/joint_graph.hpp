@@ -74,9 +74,12 @@ struct DesignConnection {
   /// The contact normal in the design's world frame, from cage_a to cage_b.
   Direction normal = Direction::PosX;
   /// The world directions in which cage_a may slide away from cage_b there (joint geometry
-  /// constraint): every direction but `normal`, or the joint type's free_directions when one
-  /// was given. Index order.
+  /// constraint): every direction but `normal` when no joint type was given, else the union of
+  /// the given types' free_directions. Index order.
   std::vector<Direction> allowed;
+  /// Per given joint type (in the order given), its free_directions here; empty when no type
+  /// was given.
+  std::vector<std::vector<Direction>> allowed_by_type;
 };
 
 /// One disjoint subgraph of the half-joint graph and its free-direction choices.
@@ -90,6 +93,12 @@ struct JointSubgraph {
   /// solutions.size(): the subgraph's number of direction choices (0: no compatible choice
   /// under the chosen poses).
   std::size_t directions() const { return solutions.size(); }
+  /// Parallel to `solutions` when joint types were given: the index (into
+  /// JointGraphModel::joint_types) of the first type that allows the solution on every
+  /// connection of the subgraph, so that every half joint of a subgraph has one type and mates
+  /// with each of its partners. Solutions no single type allows are not listed. Empty when no
+  /// type was given.
+  std::vector<std::size_t> types;
 };
 
 /// The candidate poses of one common part and their orientation association.
@@ -146,6 +155,9 @@ struct SearchSpace {
 
 /// The half-joint model of a decomposition (see the file comment).
 struct JointGraphModel {
+  /// The names of the joint types the model was built with (JointCatalogEntry::name), in the
+  /// order given; empty when built without types.
+  std::vector<std::string> joint_types;
   /// The graph: node ids are HalfJointInfo::id, part ids are the decomposition's.
   HalfJointGraph graph;
   /// Per half joint (indexed by HalfJointId::value).
@@ -173,6 +185,20 @@ struct JointGraphModel {
 /// but the contact normal is allowed. Throws std::invalid_argument when a joint location's use
 /// names a design, cage or part that does not exist.
 JointGraphModel build_joint_graph(const Decomposition& d, const JointType* joint_type = nullptr);
+
+/// One joint type of a catalog, with the name it is known by ("joints.mortise_tenon").
+struct JointCatalogEntry {
+  /// The plugin's full name.
+  std::string name;
+  /// The type (not owned; outlives the model build).
+  const JointType* type = nullptr;
+};
+
+/// The same with a catalog of joint types (the `joints:` list of an interlocking stage): a
+/// connection allows the union of the types' free directions, and each subgraph solution is
+/// kept only when one type allows it on all the subgraph's connections (JointSubgraph::types
+/// says which; earlier types are preferred). An empty list is the same as no type.
+JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<JointCatalogEntry>& joint_types);
 
 /// The consistency problems of `model` against `d` (empty when fine): every face contact of
 /// every design is a connection of its design in the graph, every half joint is on exactly one

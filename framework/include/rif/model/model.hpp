@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rif/geometry/box.hpp"
@@ -15,6 +16,9 @@ namespace rif {
 
 /// Which side of a joint a half joint is (a tenon fits a mortise; halved joints pair two laps).
 enum class JointRole { Tenon, Mortise, Lap, Tail, Socket, Other };
+
+/// "tenon", "mortise", "lap", "tail", "socket", "other".
+std::string_view to_string(JointRole role);
 
 /// One half of a joint, fixed on a common part, in the part's own frame.
 struct HalfJoint {

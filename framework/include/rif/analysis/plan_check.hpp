@@ -1,0 +1,157 @@
+#pragma once
+/// @file Fast judgement of candidate joint plans on a co-decomposition: every interlocking
+/// strategy (interlocking.*) and the baselines of the paper's section 7 call this in their inner
+/// loop, millions of times per second for the baselines.
+///
+/// A candidate plan is one free direction d_{i,j} (part frame) per half joint of a
+/// JointGraphModel, coded as a DirectionCode (index(d), or kUnassigned for a partial plan). For
+/// each design the checker turns every connection into a joint whose free direction for cage a
+/// is T_{k,a} d_{a,x} (world), and judges, in the order of the paper's baseline B1:
+///
+///  1. joint compatibility: Eq. 3 (T_{k,b} d_{b,y} = -T_{k,a} d_{a,x}) and the joint geometry
+///     (the world direction is one the connection allows) on every connection;
+///  2. assemblability: straight-line removal to infinity, swept paths included, takes every part
+///     away (the furniture planner of rif/analysis/disassembly.hpp, on bit rows);
+///  3. interlocking: the keys (parts that can move alone) number 1 to max_keys and the design is
+///     interlocking with them (DESIGN.md section 4);
+///  4. functional stability: no joint leaves a part free along a direction its rules forbid,
+///     and, with keys_stay_put, no key can move alone along -z.
+///
+/// The first failure is the verdict. Blocking graphs here come from the connections alone (every
+/// face contact of a decomposed design is a connection); the general analyzer
+/// (rif/analysis/assembly_analysis.hpp) gives the same keys and verdict on the same assembly,
+/// which the tests check. Checks never allocate after the first call on a thread, and the
+/// checker is safe to share between threads.
+///
+/// ```cpp
+/// rif::PlanChecker checker(decomposition, model, {.max_keys = 3});
+/// std::vector<rif::DirectionCode> plan = ...;          // one code per half joint
+/// if (checker.check(plan) == rif::PlanVerdict::Valid) ...
+/// ```
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "rif/geometry/direction.hpp"
+#include "rif/model/decomposition.hpp"
+#include "rif/model/joint_graph.hpp"
+
+namespace rif {
+
+/// A half joint's free direction in a candidate plan: index(d) (0..5), or kUnassigned.
+using DirectionCode = std::int8_t;
+/// The code of a half joint whose direction is not chosen yet.
+inline constexpr DirectionCode kUnassigned = -1;
+/// The code of d.
+inline DirectionCode code_of(Direction d) { return static_cast<DirectionCode>(index(d)); }
+
+/// The verdict on one plan (or one design of it), in the order the checks run.
+enum class PlanVerdict : std::uint8_t {
+  Valid,            ///< every check passed
+  NonCompatible,    ///< Eq. 3 or the joint geometry fails on some connection
+  NonAssemblable,   ///< straight-line removal gets stuck (deadlocking)
+  NonInterlocking,  ///< no key, more than max_keys keys, or not interlocking with its keys
+  Unstable,         ///< a functional-stability rule is broken
+};
+
+/// "valid", "non_compatible", "non_assemblable", "non_interlocking", "unstable".
+std::string_view to_string(PlanVerdict verdict);
+
+/// What the checker enforces besides compatibility, assemblability and interlocking.
+struct PlanCheckOptions {
+  /// Most keys a design may have (the paper's baselines: 3).
+  std::size_t max_keys = 3;
+  /// Per design (DesignId order), per cage (CageId order): a bit mask, bit index(d) set when the
+  /// cage's part must not be free to move along world direction d (functional stability). Empty,
+  /// or an empty entry for a design, means no rule.
+  std::vector<std::vector<std::uint8_t>> forbidden;
+  /// Keys must not be able to move alone along -z (against gravity).
+  bool keys_stay_put = false;
+};
+
+/// One design's result.
+struct DesignCheck {
+  /// The verdict.
+  PlanVerdict verdict = PlanVerdict::Valid;
+  /// The keys (cage ids) when the check got as far as the interlocking test.
+  std::vector<CageId> keys;
+};
+
+/// The keys and verdict of a group of cages of one design, judged with only the connections
+/// among them (a local interlocking group when it interlocks with exactly one key).
+struct GroupCheck {
+  /// Every connection among the group has both directions assigned and is compatible.
+  bool complete = false;
+  /// Bit i set: the group's i-th cage (in the order given) can move alone.
+  std::uint64_t keys = 0;
+  /// The group is interlocking with those keys (and has at least one).
+  bool interlocking = false;
+};
+
+/// The checker of one decomposition and its half-joint model (see the file comment). Keeps
+/// references to neither; everything it needs is copied into flat tables.
+class PlanChecker {
+ public:
+  /// Builds the tables. Throws std::invalid_argument when `options.forbidden` does not match
+  /// the designs' cage counts.
+  PlanChecker(const Decomposition& d, const JointGraphModel& model, PlanCheckOptions options = {});
+
+  /// Number of designs.
+  std::size_t design_count() const { return designs_.size(); }
+  /// Number of half joints a plan must give a code for.
+  std::size_t half_joint_count() const { return half_joints_; }
+  /// The options.
+  const PlanCheckOptions& options() const { return options_; }
+
+  /// The verdict on a complete plan over all designs: the first failing design's verdict, or
+  /// Valid. `plan.size()` must be half_joint_count().
+  PlanVerdict check(std::span<const DirectionCode> plan) const;
+
+  /// The verdict on one design, with its keys.
+  DesignCheck check_design(std::size_t design, std::span<const DirectionCode> plan) const;
+
+  /// The group of `cages` (at most 64, no repeats) of `design`, judged with only the
+  /// connections among them.
+  GroupCheck check_group(std::size_t design, std::span<const CageId> cages,
+                         std::span<const DirectionCode> plan) const;
+
+  /// For a partial plan: false when no completion of it can pass check_design(design) — the
+  /// parts whose connections are all assigned and can move alone (keys in every completion)
+  /// exceed max_keys; or two such parts that cannot move alone are split apart by a move that
+  /// stays possible in every completion; or an assigned connection is incompatible or breaks a
+  /// stability rule. True means "maybe". Sound: never false for a plan that has a valid
+  /// completion.
+  bool may_complete(std::size_t design, std::span<const DirectionCode> plan) const;
+
+  /// The world free direction of cage_a at connection `c` of `design` (index into
+  /// JointGraphModel::connections[design]) under `plan`, or kUnassigned when either end is
+  /// unassigned or the two ends are not compatible.
+  DirectionCode joint_direction(std::size_t design, std::size_t c, std::span<const DirectionCode> plan) const;
+
+ private:
+  struct Connection {
+    std::uint32_t a = 0, b = 0;          // cage indices
+    std::uint32_t half_a = 0, half_b = 0;
+    std::int8_t rot_a[6]{}, rot_b[6]{};  // part-frame code -> world code
+    std::uint8_t allowed = 0;            // world directions cage a may take
+  };
+  struct DesignTables {
+    std::size_t n = 0;      // cages
+    std::size_t words = 0;  // 64-bit words per bit row
+    std::vector<Connection> connections;
+    std::vector<std::vector<std::uint32_t>> incident;  // cage -> connection indices
+    std::vector<std::uint64_t> swept;  // [d][cage][word]: the swept-path rows
+    std::vector<std::uint8_t> forbidden;
+  };
+
+  const DesignTables& tables(std::size_t design) const;
+
+  std::vector<DesignTables> designs_;
+  std::size_t half_joints_ = 0;
+  PlanCheckOptions options_;
+};
+
+}  // namespace rif

@@ -1,0 +1,125 @@
+#pragma once
+/// @file What every interlocking.* stage shares: it needs "decomposition", provides "plan"
+/// (rif/model/joint_plan.hpp), builds the half-joint model with the joint catalog named in its
+/// options, reads the experiment's functional-stability rules, and has the general analyzer
+/// judge the plan it found before publishing it. A plan the analyzer rejects is never
+/// published: the stage throws NoSolutionError (exit 1) naming the objections.
+///
+/// A strategy derives from InterlockingStage, keeps `max_keys` and `joints` among its Options
+/// (declared with add_common_fields), and implements plan().
+///
+/// ```cpp
+/// class MyStrategy : public rif::pipeline::InterlockingStage {
+///   PlanOutcome plan(const PlanningProblem& p, Context& ctx) const override { ... }
+/// };
+/// ```
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rif/analysis/plan_check.hpp"
+#include "rif/config/constraints.hpp"
+#include "rif/config/schema.hpp"
+#include "rif/model/joint_plan.hpp"
+#include "rif/model/joint_type.hpp"
+#include "rif/pipeline/stage.hpp"
+
+namespace rif::pipeline {
+
+/// Options every interlocking strategy has.
+struct InterlockingCommon {
+  /// Most global keys per design (the paper's multi-key model; its baselines use 3).
+  std::size_t max_keys = 3;
+  /// The joint catalog: joints.* plugins, in order of preference.
+  std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+};
+
+/// Declares `max_keys` and `joints` on a strategy's schema, so that every strategy documents
+/// them alike. Options must have the two fields `std::size_t max_keys` and
+/// `std::vector<std::string> joints` (defaults as in InterlockingCommon).
+template <class Options>
+void add_common_fields(config::Schema<Options>& s) {
+  s.field("max_keys", &Options::max_keys, "most global keys per design (multi-key interlocking)").ge(1).le(64);
+  s.field("joints", &Options::joints, "joint catalog: joints.* plugins, in order of preference");
+}
+
+/// Everything a strategy plans with. Built once per decomposition tried.
+struct PlanningProblem {
+  /// The decomposition being planned (one of the K results, possibly with flipped poses).
+  Decomposition decomposition;
+  /// Its half-joint model, built with the catalog.
+  JointGraphModel model;
+  /// The fast checker, with max_keys and the stability rules.
+  std::shared_ptr<const PlanChecker> checker;
+  /// The catalog (types owned by the stage).
+  std::vector<JointCatalogEntry> catalog;
+  /// The experiment's functional-stability rules.
+  config::FunctionalStability stability;
+  /// max_keys.
+  std::size_t max_keys = 3;
+  /// Which of the co-decomposition's results this is (0: the best).
+  std::size_t decomposition_rank = 0;
+};
+
+/// What a strategy returns.
+struct PlanOutcome {
+  /// One code per half joint of problem.model, all assigned, or empty when the strategy
+  /// found no plan.
+  std::vector<DirectionCode> codes;
+  /// The problem the codes are for (a strategy may re-plan on a changed decomposition).
+  std::shared_ptr<const PlanningProblem> problem;
+  /// Tree and LIGs, when the strategy has them (TreeNode list; LIG groups per design).
+  std::vector<TreeNode> tree;
+  /// Per design (may be empty).
+  std::vector<std::vector<LigGroup>> ligs;
+  /// Search figures (strategy, seconds, ... filled by the strategy; the stage adds the rest).
+  PlanSearchStats stats;
+  /// Why no plan was found, when codes is empty.
+  std::string failure;
+};
+
+/// The base of interlocking.* stages (see the file comment).
+class InterlockingStage : public Stage {
+ public:
+  /// {"decomposition"}.
+  std::vector<std::string> needs() const override;
+  /// {"plan"}.
+  std::vector<std::string> provides() const override;
+  /// Checks that every `joints` entry is a registered joints.* plugin and that the experiment's
+  /// `constraints:` are valid (located diagnostics).
+  void validate(const ValidationContext& check) const override;
+  /// Builds the problem for the decomposition artifact, calls plan(), judges and publishes.
+  void run(Context& ctx) override;
+
+  /// The problem for `d` (model with the catalog, checker with stability rules). Strategies
+  /// that try other decompositions or flipped poses call it again.
+  std::shared_ptr<const PlanningProblem> make_problem(const Decomposition& d, std::size_t rank) const;
+
+ protected:
+  /// `full_name` is the plugin's "interlocking.<name>"; the rest are the common options.
+  InterlockingStage(std::string full_name, std::size_t max_keys, std::vector<std::string> joints);
+
+  /// The strategy. `problem` is for the best decomposition; the strategy may build others with
+  /// make_problem (the alternatives are in problem.decomposition.alternatives).
+  virtual PlanOutcome plan(std::shared_ptr<const PlanningProblem> problem, Context& ctx) const = 0;
+
+  /// The stage's full name ("interlocking.co_construction").
+  const std::string& full_name() const { return full_name_; }
+
+ private:
+  std::string full_name_;
+  std::size_t max_keys_;
+  std::vector<std::string> joint_names_;
+  // Filled at the start of run (needs the registry and the config).
+  mutable std::vector<std::unique_ptr<Plugin>> joint_plugins_;
+  mutable std::vector<JointCatalogEntry> catalog_;
+  mutable config::FunctionalStability stability_;
+};
+
+/// The forbidden-direction masks of `d` under `fs` (per design, per cage; keys are not known
+/// here, so only the region rules), for PlanCheckOptions::forbidden.
+std::vector<std::vector<std::uint8_t>> forbidden_masks(const Decomposition& d, const config::FunctionalStability& fs);
+
+}  // namespace rif::pipeline

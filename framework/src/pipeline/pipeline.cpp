@@ -130,4 +130,22 @@ std::vector<StageTiming> Pipeline::run(Context& ctx, const StageObserver& observ
   return timings;
 }
 
+ExperimentRun run_experiment(const std::string& config_path, const std::vector<std::string>& overrides,
+                             const Registry& registry, RunOptions options, const std::string& stop_after) {
+  Prepared prepared = prepare(config_path, overrides, registry);
+  if (!options.registry) options.registry = &registry;
+  ExperimentRun out;
+  out.config = prepared.config;
+  out.context = std::make_unique<Context>(prepared.config, options);
+  Pipeline& p = prepared.pipeline;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    p.stage(i).run(*out.context);
+    out.timings.push_back(StageTiming{p.spec(i).id, p.spec(i).type,
+                                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
+    if (!stop_after.empty() && p.spec(i).id == stop_after) break;
+  }
+  return out;
+}
+
 }  // namespace rif::pipeline

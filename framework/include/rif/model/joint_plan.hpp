@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rif/analysis/disassembly.hpp"
@@ -134,6 +135,9 @@ struct PlanSearchStats {
   /// What the key search established, in words ("no plan with at most 1 key per design: search
   /// exhausted after 1234 nodes").
   std::string key_bound_note;
+  /// Strategy-specific figures, in the order reported (e.g. the baselines' Table 2 columns:
+  /// {"trials", 1e6}, {"non_compatible", ...}).
+  std::vector<std::pair<std::string, double>> figures;
 };
 
 /// The artifact "plan" (see the file comment).

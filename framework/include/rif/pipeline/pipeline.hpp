@@ -114,4 +114,20 @@ struct Prepared {
 Prepared prepare(const std::string& config_path, const std::vector<std::string>& overrides,
                  const Registry& registry);
 
+/// An experiment run into a fresh context, for tests, benchmarks and tools.
+struct ExperimentRun {
+  /// The loaded experiment.
+  config::ExperimentConfig config;
+  /// The artifacts the stages made.
+  std::unique_ptr<Context> context;
+  /// Seconds per stage run.
+  std::vector<StageTiming> timings;
+};
+
+/// prepare(), then runs the stages in order, stopping after the stage whose id is `stop_after`
+/// (all of them when empty). `options.registry` is set to `registry` when null. Throws like
+/// prepare() and like the stages.
+ExperimentRun run_experiment(const std::string& config_path, const std::vector<std::string>& overrides,
+                             const Registry& registry, RunOptions options, const std::string& stop_after = "");
+
 }  // namespace rif::pipeline

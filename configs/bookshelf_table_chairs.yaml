@@ -11,5 +11,12 @@ designs:
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
   - { id: decomp, type: decomposers.bipartite, options: { together: ["table chair_1 chair_2"] } }
+  - { id: plan, type: interlocking.co_construction }
   - { id: export_cages, type: exporters.cages }
   - { id: report, type: exporters.decomposition }
+constraints:
+  # The table's legs each meet the top in one end-to-face joint, which frees them only downwards
+  # (the batten joins the two left legs; the right ones have no second partner). Two of them are
+  # therefore keys that slide down, which keys_stay_put forbids; the other three designs keep
+  # their keys off -z by the plan itself.
+  keys_stay_put: false

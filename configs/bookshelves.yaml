@@ -11,5 +11,6 @@ designs:
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
   - { id: decomp, type: decomposers.bipartite }
+  - { id: plan, type: interlocking.co_construction }
   - { id: export_cages, type: exporters.cages }
   - { id: report, type: exporters.decomposition }

@@ -12,4 +12,4 @@ boards:
   - { name: leg_front_right, box: [[810, 50, 0], [850, 90, 695]] }    # = bookshelf post_front_right
   - { name: leg_back_left,   box: [[50, 510, 0], [90, 550, 695]] }    # = bookshelf post_back_left
   - { name: leg_back_right,  box: [[810, 510, 0], [850, 550, 695]] }  # = bookshelf post_back_right
-  - { name: batten, box: [[430, 90, 655], [470, 510, 695]] }          # = bookshelf gallery_rail
+  - { name: batten, box: [[50, 90, 655], [90, 510, 695]] }            # = bookshelf gallery_rail, between the left legs

@@ -89,9 +89,19 @@ DisassemblyPlan plan_disassembly(const Assembly& assembly) {
   const BlockingGraphs g = removal_graphs(assembly);
   PartSet remaining = PartSet::full(n);
   plan.states = 1;
-  // Removing a group never adds an obstacle, so whatever is removable now stays removable after
-  // other removals: greedily taking out the smallest removable group cannot lose a solution.
-  while (remaining.count() > 1) {
+  // A group that slides out whole must then come apart too, so each one taken out is put aside
+  // and taken apart after the rest (the moves that separate it come after the move that took
+  // it out). Removing a group never adds an obstacle, so whatever is removable now stays
+  // removable after other removals: greedily taking out the smallest removable group cannot
+  // lose a solution, and neither can taking the sets apart in any order.
+  std::vector<PartSet> pending;
+  for (;;) {
+    if (remaining.count() <= 1) {
+      if (pending.empty()) break;
+      remaining = pending.back();
+      pending.pop_back();
+      continue;
+    }
     // A single part with nothing of the rest in its way is the common case; finding one costs a
     // row test, while group closures below cost a search per part and direction.
     std::optional<std::pair<std::size_t, Direction>> single;
@@ -126,6 +136,7 @@ DisassemblyPlan plan_disassembly(const Assembly& assembly) {
     }
     plan.moves.push_back({best->first.members(), best->second, std::nullopt});
     remaining -= best->first;
+    pending.push_back(best->first);
     ++plan.states;
   }
   plan.status = DisassemblyStatus::Disassembled;

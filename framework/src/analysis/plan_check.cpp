@@ -48,7 +48,27 @@ Rows scratch(std::vector<Word>& buffer, std::size_t n, std::size_t words) {
   return Rows{n, words, &buffer};
 }
 
+// The same, starting from a copy of `init` (6 * n * words words) instead of zeros.
+Rows scratch_from(std::vector<Word>& buffer, std::size_t n, std::size_t words, const std::vector<Word>& init) {
+  const std::size_t size = 6 * n * words;
+  if (buffer.size() < size) buffer.resize(size);
+  std::copy(init.begin(), init.begin() + static_cast<std::ptrdiff_t>(size), buffer.begin());
+  return Rows{n, words, &buffer};
+}
+
 void set_bit(Word* row, std::size_t b) { row[b >> 6] |= Word{1} << (b & 63); }
+void clear_bit(Word* row, std::size_t b) { row[b >> 6] &= ~(Word{1} << (b & 63)); }
+
+// At most one member (cheaper than a popcount, which without -mpopcnt is a library call).
+bool at_most_one(const Word* set, std::size_t words) {
+  bool seen = false;
+  for (std::size_t w = 0; w < words; ++w) {
+    if (!set[w]) continue;
+    if (seen || (set[w] & (set[w] - 1))) return false;
+    seen = true;
+  }
+  return true;
+}
 bool test_bit(const Word* bits, std::size_t b) { return (bits[b >> 6] >> (b & 63)) & 1U; }
 
 // a -> b in every G(d) but d = f (a's free direction), b -> a in every G(d) but -f.
@@ -74,6 +94,24 @@ bool meets(const Word* row, const Word* set, std::size_t words) {
 
 // Parts reachable from `start` in G(d) within `within`, into `out` (words long).
 void closure(const Rows& g, int d, std::size_t start, const Word* within, Word* out, std::vector<std::uint32_t>& stack) {
+  if (g.words == 1) {
+    // Up to 64 parts (all furniture): a breadth-first sweep on one word, frontier at a time,
+    // without the stack; the baselines spend most of their time in here.
+    const Word* rows = g.row(d, 0);
+    const Word inside = within[0];
+    Word seen = Word{1} << start, frontier = seen;
+    while (frontier) {
+      Word next = 0;
+      do {
+        next |= rows[std::countr_zero(frontier)];
+        frontier &= frontier - 1;
+      } while (frontier);
+      frontier = next & inside & ~seen;
+      seen |= frontier;
+    }
+    out[0] = seen;
+    return;
+  }
   std::fill(out, out + g.words, Word{0});
   set_bit(out, start);
   stack.assign(1, static_cast<std::uint32_t>(start));
@@ -100,6 +138,7 @@ bool contains_all(const Word* set, const Word* subset, std::size_t words) {
 
 struct Scratch {
   std::vector<Word> g, r, masks;
+  std::vector<Word> pending;  // removable(): groups that left whole and must come apart too
   std::vector<std::uint32_t> stack;
 };
 
@@ -140,17 +179,51 @@ bool interlocking(const Rows& g, const Word* all, const Word* keys, Word* tmp, W
   return true;
 }
 
-// Straight-line removal on removal rows r: greedy is complete since removals only free others.
-bool removable(const Rows& r, Word* remaining, Word* group, std::vector<std::uint32_t>& stack) {
+// Takes `group` out of `remaining`.
+void take_out(Word* remaining, const Word* group, std::size_t words) {
+  for (std::size_t w = 0; w < words; ++w) remaining[w] &= ~group[w];
+}
+
+bool same_set(const Word* a, const Word* b, std::size_t words) {
+  for (std::size_t w = 0; w < words; ++w)
+    if (a[w] != b[w]) return false;
+  return true;
+}
+
+std::size_t lowest(const Word* set, std::size_t words) {
+  for (std::size_t w = 0; w < words; ++w)
+    if (set[w]) return w * 64 + static_cast<std::size_t>(std::countr_zero(set[w]));
+  return words * 64;
+}
+
+// Straight-line removal on removal rows r. A group that slides out whole must come apart as
+// well, so every group taken out is put aside and taken apart in turn (continuing with the rest
+// only would pass a design whose removed group is itself locked). Any movable split is as good
+// as any other: a disassembly of a set, restricted to a subset, disassembles the subset (a set
+// that can move away still can once other parts are gone), so if the whole comes apart, both
+// sides of every split do. `transposed`: G_r(-d) is the transpose of G_r(d) (true for joints
+// and swept paths alike), which lets a stuck set be tested with one closure per direction
+// instead of one per part and direction: a proper subset can move along d exactly when G_r(d)
+// on the set is not strongly connected, i.e. some part is not reached from `first` in G_r(d) or
+// in G_r(-d). The baselines spend most of their time here, on plans that get stuck.
+bool removable(const Rows& r, bool transposed, Word* remaining, Word* group, Scratch& s) {
+  const std::size_t words = r.words;
+  // Put-aside groups are disjoint and hold two parts or more: at most n / 2 of them.
+  if (s.pending.size() < (r.n / 2 + 1) * words) s.pending.resize((r.n / 2 + 1) * words);
+  std::size_t pending = 0;
   for (;;) {
-    std::size_t left = 0;
-    for (std::size_t w = 0; w < r.words; ++w) left += static_cast<std::size_t>(std::popcount(remaining[w]));
-    if (left <= 1) return true;
+    if (at_most_one(remaining, words)) {
+      if (pending == 0) return true;
+      --pending;
+      std::copy(s.pending.data() + pending * words, s.pending.data() + (pending + 1) * words, remaining);
+      continue;
+    }
+    // Every part that can leave alone leaves, in one sweep.
     bool progress = false;
-    for (std::size_t i = 0; i < r.n && !progress; ++i) {
+    for (std::size_t i = 0; i < r.n; ++i) {
       if (!test_bit(remaining, i)) continue;
       for (int d = 0; d < 6; ++d) {
-        if (!meets(r.row(d, i), remaining, r.words)) {
+        if (!meets(r.row(d, i), remaining, words)) {
           remaining[i >> 6] &= ~(Word{1} << (i & 63));
           progress = true;
           break;
@@ -158,20 +231,36 @@ bool removable(const Rows& r, Word* remaining, Word* group, std::vector<std::uin
       }
     }
     if (progress) continue;
-    for (std::size_t i = 0; i < r.n && !progress; ++i) {
-      if (!test_bit(remaining, i)) continue;
-      for (int d = 0; d < 6 && !progress; ++d) {
-        closure(r, d, i, remaining, group, stack);
-        bool whole = true;
-        for (std::size_t w = 0; w < r.words; ++w)
-          if (group[w] != remaining[w]) whole = false;
-        if (whole) continue;
-        for (std::size_t w = 0; w < r.words; ++w) remaining[w] &= ~group[w];
-        progress = true;
+    bool found = false;
+    if (transposed) {
+      // Everyone reachable from `first` in G_r(d) and in G_r(-d) (= reaching it in G_r(d)), for
+      // every d, means every graph is strongly connected on the set: nothing can move.
+      const std::size_t first = lowest(remaining, words);
+      for (int d = 0; d < 6 && !found; ++d) {
+        closure(r, d, first, remaining, group, s.stack);
+        found = !same_set(group, remaining, words);
+      }
+    } else {
+      for (std::size_t i = 0; i < r.n && !found; ++i) {
+        if (!test_bit(remaining, i)) continue;
+        for (int d = 0; d < 6 && !found; ++d) {
+          closure(r, d, i, remaining, group, s.stack);
+          found = !same_set(group, remaining, words);
+        }
       }
     }
-    if (!progress) return false;
+    if (!found) return false;
+    std::copy(group, group + words, s.pending.data() + pending * words);
+    ++pending;
+    take_out(remaining, group, words);
   }
+}
+
+// The same for rows that need not be transposes of each other (one closure per part and
+// direction when stuck).
+bool removable(const Rows& r, Word* remaining, Word* group, std::vector<std::uint32_t>& stack) {
+  (void)stack;  // the thread's scratch holds it
+  return removable(r, false, remaining, group, thread_scratch());
 }
 
 }  // namespace
@@ -179,6 +268,11 @@ bool removable(const Rows& r, Word* remaining, Word* group, std::vector<std::uin
 PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, PlanCheckOptions options)
     : options_(std::move(options)) {
   half_joints_ = model.half_joints.size();
+  // Where each half joint sits in its subgraph, to collect the directions its solutions give.
+  std::vector<std::pair<std::size_t, std::size_t>> slot(half_joints_, {0, 0});
+  for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)
+    for (std::size_t t = 0; t < model.subgraphs[sg].half_joints.size(); ++t)
+      slot[model.subgraphs[sg].half_joints[t].value] = {sg, t};
   if (!options_.forbidden.empty() && options_.forbidden.size() != d.designs.size())
     throw std::invalid_argument("PlanChecker: forbidden directions given for " +
                                 std::to_string(options_.forbidden.size()) + " designs, the decomposition has " +
@@ -199,6 +293,17 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
             set_bit(t.swept.data() + (index(dir) * t.n + a) * t.words, b);
       }
     }
+    // Swept paths are symmetric (b lies ahead of a along d exactly when a lies ahead of b along
+    // -d); removable() relies on it, so it is checked rather than assumed.
+    t.transposed = true;
+    for (int dir = 0; dir < 6 && t.transposed; ++dir)
+      for (std::size_t a = 0; a < t.n && t.transposed; ++a)
+        for (std::size_t b = 0; b < t.n; ++b)
+          if (test_bit(t.swept.data() + (dir * t.n + a) * t.words, b) !=
+              test_bit(t.swept.data() + ((dir ^ 1) * t.n + b) * t.words, a)) {
+            t.transposed = false;
+            break;
+          }
     if (di < model.connections.size()) {
       for (const DesignConnection& c : model.connections[di]) {
         Connection k;
@@ -211,9 +316,28 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
           k.rot_b[index(dir)] = code_of(dd.cages[k.b].pose.rotation.apply(dir));
         }
         for (Direction dir : c.allowed) k.allowed |= static_cast<std::uint8_t>(1U << index(dir));
+        if (k.half_a < half_joints_) {
+          const auto [sg, t] = slot[k.half_a];
+          for (const auto& solution : model.subgraphs[sg].solutions)
+            k.possible |= static_cast<std::uint8_t>(1U << k.rot_a[index(solution[t])]);
+        }
+        k.possible &= k.allowed;
         t.incident[k.a].push_back(static_cast<std::uint32_t>(t.connections.size()));
         t.incident[k.b].push_back(static_cast<std::uint32_t>(t.connections.size()));
         t.connections.push_back(k);
+      }
+    }
+    // A joint blocks its two cages in five graphs each, so the joint rows are the partners in
+    // every graph less one bit per joint and side: judge() starts from this table and clears,
+    // 2 writes per joint instead of 12. Only when each pair of cages has one joint at most.
+    t.joined.assign(6 * t.n * t.words, 0);
+    for (const Connection& k : t.connections) {
+      for (int dir = 0; dir < 6; ++dir) {
+        Word* row_a = t.joined.data() + (dir * t.n + k.a) * t.words;
+        Word* row_b = t.joined.data() + (dir * t.n + k.b) * t.words;
+        if (test_bit(row_a, k.b) || k.a == k.b) t.simple = false;
+        set_bit(row_a, k.b);
+        set_bit(row_b, k.a);
       }
     }
     t.forbidden.assign(t.n, 0);
@@ -243,8 +367,12 @@ DirectionCode PlanChecker::joint_direction(std::size_t design, std::size_t c, st
 }
 
 PlanVerdict PlanChecker::check(std::span<const DirectionCode> plan) const {
+  if (plan.size() != half_joints_)
+    throw std::invalid_argument("PlanChecker: a plan of " + std::to_string(plan.size()) + " codes for " +
+                                std::to_string(half_joints_) + " half joints");
+  // Without the keys, so that the baselines' inner loop never allocates.
   for (std::size_t di = 0; di < designs_.size(); ++di) {
-    const PlanVerdict v = check_design(di, plan).verdict;
+    const PlanVerdict v = judge(designs_[di], plan, nullptr);
     if (v != PlanVerdict::Valid) return v;
   }
   return PlanVerdict::Valid;
@@ -254,20 +382,30 @@ DesignCheck PlanChecker::check_design(std::size_t design, std::span<const Direct
   if (plan.size() != half_joints_)
     throw std::invalid_argument("PlanChecker: a plan of " + std::to_string(plan.size()) + " codes for " +
                                 std::to_string(half_joints_) + " half joints");
-  const DesignTables& t = tables(design);
   DesignCheck out;
+  out.verdict = judge(tables(design), plan, &out.keys);
+  return out;
+}
+
+PlanVerdict PlanChecker::judge(const DesignTables& t, std::span<const DirectionCode> plan,
+                               std::vector<CageId>* key_list) const {
   Scratch& s = thread_scratch();
-  Rows g = scratch(s.g, t.n, t.words);
-  // Compatibility and stability of each joint, and the joint rows.
+  Rows g = t.simple ? scratch_from(s.g, t.n, t.words, t.joined) : scratch(s.g, t.n, t.words);
+  // Compatibility of each joint, and the joint rows.
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
     if (ca < 0 || cb < 0) throw std::invalid_argument("PlanChecker::check_design: the plan leaves a half joint unassigned");
     const DirectionCode wa = k.rot_a[ca];
     if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) {
-      out.verdict = PlanVerdict::NonCompatible;
-      return out;
+      return PlanVerdict::NonCompatible;
     }
-    add_joint(g, k.a, k.b, wa);
+    if (t.simple) {
+      // a is free of b along wa only, b of a along -wa only.
+      clear_bit(g.row(wa, k.a), k.b);
+      clear_bit(g.row(opposite_code(wa), k.b), k.a);
+    } else {
+      add_joint(g, k.a, k.b, wa);
+    }
   }
   // Removal rows: swept paths plus joints.
   Rows r = scratch(s.r, t.n, t.words);
@@ -281,24 +419,22 @@ DesignCheck PlanChecker::check_design(std::size_t design, std::span<const Direct
   std::fill(all, all + t.words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
   std::copy(all, all + t.words, tmp);
-  if (!removable(r, tmp, reach, s.stack)) {
-    out.verdict = PlanVerdict::NonAssemblable;
-    return out;
+  if (!removable(r, t.transposed, tmp, reach, s)) {
+    return PlanVerdict::NonAssemblable;
   }
   find_keys(g, all, keys);
   std::size_t key_count = 0;
   for (std::size_t w = 0; w < t.words; ++w) key_count += static_cast<std::size_t>(std::popcount(keys[w]));
-  for (std::size_t i = 0; i < t.n; ++i)
-    if (test_bit(keys, i)) out.keys.push_back(CageId(static_cast<CageId::value_type>(i)));
+  if (key_list)
+    for (std::size_t i = 0; i < t.n; ++i)
+      if (test_bit(keys, i)) key_list->push_back(CageId(static_cast<CageId::value_type>(i)));
   if (key_count == 0 || key_count > options_.max_keys || !interlocking(g, all, keys, tmp, reach, s.stack)) {
-    out.verdict = PlanVerdict::NonInterlocking;
-    return out;
+    return PlanVerdict::NonInterlocking;
   }
   for (const Connection& k : t.connections) {
     const DirectionCode wa = k.rot_a[plan[k.half_a]];
     if (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U)) {
-      out.verdict = PlanVerdict::Unstable;
-      return out;
+      return PlanVerdict::Unstable;
     }
   }
   if (options_.keys_stay_put) {
@@ -307,12 +443,11 @@ DesignCheck PlanChecker::check_design(std::size_t design, std::span<const Direct
       std::copy(all, all + t.words, tmp);
       tmp[i >> 6] &= ~(Word{1} << (i & 63));
       if (!meets(g.row(kNegZ, i), tmp, t.words)) {
-        out.verdict = PlanVerdict::Unstable;
-        return out;
+        return PlanVerdict::Unstable;
       }
     }
   }
-  return out;
+  return PlanVerdict::Valid;
 }
 
 GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> cages,
@@ -355,21 +490,27 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
 bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode> plan) const {
   const DesignTables& t = tables(design);
   Scratch& s = thread_scratch();
-  Rows g = scratch(s.g, t.n, t.words);
-  if (s.masks.size() < 4 * t.words) s.masks.resize(4 * t.words);
+  Rows g = scratch(s.g, t.n, t.words);     // most-blocking
+  Rows lo = scratch(s.r, t.n, t.words);    // least-blocking
+  if (s.masks.size() < 6 * t.words) s.masks.resize(6 * t.words);
   Word* all = s.masks.data();
   Word* decided = all + t.words;  // cages whose connections are all assigned
-  Word* tmp = decided + t.words;
-  Word* reach = tmp + t.words;
+  Word* sure = decided + t.words;  // cages that cannot move alone in any completion
+  Word* reach = sure + t.words;
+  Word* remaining = reach + t.words;
+  Word* group = remaining + t.words;
   std::fill(all, all + t.words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
   std::copy(all, all + t.words, decided);
-  // The most-blocking completion: an undecided joint blocks both ways in every direction. Any
-  // real completion's graphs are subgraphs of these.
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
     if (ca < 0 || cb < 0) {
       add_full_block(g, k.a, k.b);
+      // Whatever its subgraph picks, the joint still blocks every direction it cannot free.
+      for (int d = 0; d < 6; ++d) {
+        if (!((k.possible >> d) & 1U)) set_bit(lo.row(d, k.a), k.b);
+        if (!((k.possible >> opposite_code(static_cast<DirectionCode>(d))) & 1U)) set_bit(lo.row(d, k.b), k.a);
+      }
       decided[k.a >> 6] &= ~(Word{1} << (k.a & 63));
       decided[k.b >> 6] &= ~(Word{1} << (k.b & 63));
       continue;
@@ -378,35 +519,41 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
     if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) return false;
     if (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U)) return false;
     add_joint(g, k.a, k.b, wa);
+    add_joint(lo, k.a, k.b, wa);
   }
-  // A decided cage's own rows are final, so whether it can move alone is final too.
-  std::size_t keys = 0;
-  std::fill(tmp, tmp + t.words, Word{0});  // the decided non-keys
-  std::size_t first = t.n, non_keys = 0;
+  std::size_t keys = 0, maybe_keys = 0, non_keys = 0;
+  std::size_t first = t.n;
+  std::fill(sure, sure + t.words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) {
-    if (!test_bit(decided, i)) continue;
-    bool key = false;
-    for (int d = 0; d < 6 && !key; ++d) {
-      // Its row never holds itself, so meeting `all` is meeting the rest.
-      if (!meets(g.row(d, i), all, t.words)) key = true;
-    }
-    if (key) {
-      if (++keys > options_.max_keys) return false;
-      if (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, t.words)) return false;
-    } else {
-      set_bit(tmp, i);
+    bool movable_lo = false;
+    for (int d = 0; d < 6 && !movable_lo; ++d)
+      if (!meets(lo.row(d, i), all, t.words)) movable_lo = true;
+    if (!movable_lo) {
+      set_bit(sure, i);
       ++non_keys;
       if (first == t.n) first = i;
+      continue;
+    }
+    ++maybe_keys;
+    if (!test_bit(decided, i)) continue;
+    // A decided cage's rows are final (they hold only its own joints), so it is a key in every
+    // completion.
+    if (++keys > options_.max_keys) return false;
+    if (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, t.words)) return false;
+  }
+  if (maybe_keys == 0 && t.n > 0) return false;
+  if (non_keys > 1) {
+    // A closed set of the most-blocking graphs stays closed in every completion: if it holds one
+    // sure non-key and misses another, every completion has a split with non-keys on both sides.
+    for (int d = 0; d < 6; ++d) {
+      closure(g, d, first, all, reach, s.stack);
+      if (!contains_all(reach, sure, t.words)) return false;
     }
   }
-  if (non_keys <= 1) return true;
-  // A closed set of the most-blocking graphs stays closed in every completion: if it holds one
-  // sure non-key and misses another, every completion has a split with non-keys on both sides.
-  for (int d = 0; d < 6; ++d) {
-    closure(g, d, first, all, reach, s.stack);
-    if (!contains_all(reach, tmp, t.words)) return false;
-  }
-  return true;
+  // Removal in the least-blocking graphs: stuck there means stuck in every completion.
+  for (std::size_t i = 0; i < 6 * t.n * t.words; ++i) (*lo.buffer)[i] |= t.swept[i];
+  std::copy(all, all + t.words, remaining);
+  return removable(lo, remaining, group, s.stack);
 }
 
 }  // namespace rif

@@ -40,6 +40,21 @@ std::vector<Cutter> MortiseTenon::cutters(const JointContext& ctx, Direction fre
           Cutter{ef.face, CutterOp::Remove, mortise, JointRole::Mortise}};
 }
 
+std::optional<std::vector<Cutter>> MortiseTenon::swapped_cutters(const JointContext& ctx, Direction free_of_a) const {
+  require_free(ctx, free_of_a, "joints.mortise_tenon");
+  const EndFace ef = *end_and_face(ctx);
+  const Box& host = box_of(ctx, ef.face);
+  // The depth the unswapped tenon would have, so that the joint is the same size either way,
+  // but no deeper than the end part (a thin end part then gets a through mortise).
+  const Length depth = static_cast<Length>(double(host.size()[axis(ctx.contact.normal)]) * options_.depth_fraction);
+  Box tenon = extrude_into(ctx, ef.end, depth);
+  for (int ax : ctx.tangent_axes) tenon = central(tenon, ax, options_.tenon_proportion);
+  if (!tenon.is_proper()) return std::nullopt;
+  const Box mortise = pocket_for(tenon, box_of(ctx, ef.end), mm_to_units(options_.clearance));
+  return std::vector<Cutter>{Cutter{ef.face, CutterOp::Add, tenon, JointRole::Tenon},
+                             Cutter{ef.end, CutterOp::Remove, mortise, JointRole::Mortise}};
+}
+
 }  // namespace rif::plugins::joints
 
 namespace rif::plugins {

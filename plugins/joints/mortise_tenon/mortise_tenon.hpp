@@ -7,6 +7,7 @@
 /// four sides, so the only way out is straight back along the tenon: A's single free direction
 /// is -normal. Where neither part ends (crossings, offsets) the type does not apply.
 
+#include <optional>
 #include <vector>
 
 #include "rif/config/schema.hpp"
@@ -36,6 +37,10 @@ class MortiseTenon : public JointType {
   /// The tenon (Add, role Tenon, on the end part) and its mortise (Remove, role Mortise, on the
   /// other part).
   std::vector<Cutter> cutters(const JointContext& ctx, Direction free_of_a) const override;
+  /// The mirror image across the contact plane: the same tenon (clipped to the end part)
+  /// stands on the other part and enters a mortise in the end part's end. Still walled on
+  /// all four sides, so the free direction stays -normal.
+  std::optional<std::vector<Cutter>> swapped_cutters(const JointContext& ctx, Direction free_of_a) const override;
 
  private:
   Options options_;

@@ -48,7 +48,8 @@ struct DisassemblyPlan {
   std::vector<std::size_t> stuck_parts;
 };
 
-/// Straight-line removal to infinity for a joint-level assembly.
+/// Straight-line removal to infinity for a joint-level assembly. A group that leaves whole must
+/// come apart as well: its own moves follow once the rest is apart (relative to the group).
 DisassemblyPlan plan_disassembly(const Assembly& assembly);
 
 struct VoxelPlanOptions {

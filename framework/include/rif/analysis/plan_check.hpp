@@ -118,12 +118,16 @@ class PlanChecker {
   GroupCheck check_group(std::size_t design, std::span<const CageId> cages,
                          std::span<const DirectionCode> plan) const;
 
-  /// For a partial plan: false when no completion of it can pass check_design(design) — the
-  /// parts whose connections are all assigned and can move alone (keys in every completion)
-  /// exceed max_keys; or two such parts that cannot move alone are split apart by a move that
-  /// stays possible in every completion; or an assigned connection is incompatible or breaks a
-  /// stability rule. True means "maybe". Sound: never false for a plan that has a valid
-  /// completion.
+  /// For a partial plan: false when no completion of it can pass check_design(design). Two
+  /// bounds bracket every completion: the most-blocking graphs (an unassigned joint blocks both
+  /// ways in every direction) and the least-blocking ones (it blocks only in the directions no
+  /// solution of its subgraph leaves free). False when an assigned connection is incompatible
+  /// or breaks a stability rule; when the parts that are keys in every completion (all their
+  /// connections assigned, able to move alone) exceed max_keys, or a sure key can fall along -z
+  /// under keys_stay_put; when no part can move alone even in the least-blocking graphs; when a
+  /// move possible in the most-blocking graphs splits two parts that cannot move alone even in
+  /// the least-blocking ones; or when straight-line removal is stuck even in the least-blocking
+  /// graphs. True means "maybe". Sound: never false for a plan that has a valid completion.
   bool may_complete(std::size_t design, std::span<const DirectionCode> plan) const;
 
   /// The world free direction of cage_a at connection `c` of `design` (index into
@@ -137,6 +141,7 @@ class PlanChecker {
     std::uint32_t half_a = 0, half_b = 0;
     std::int8_t rot_a[6]{}, rot_b[6]{};  // part-frame code -> world code
     std::uint8_t allowed = 0;            // world directions cage a may take
+    std::uint8_t possible = 0;           // world directions of a over its subgraph's solutions
   };
   struct DesignTables {
     std::size_t n = 0;      // cages
@@ -145,9 +150,15 @@ class PlanChecker {
     std::vector<std::vector<std::uint32_t>> incident;  // cage -> connection indices
     std::vector<std::uint64_t> swept;  // [d][cage][word]: the swept-path rows
     std::vector<std::uint8_t> forbidden;
+    bool transposed = true;  // swept[-d] is the transpose of swept[d] (always, for boxes)
+    std::vector<std::uint64_t> joined;  // [d][cage][word]: every connection partner
+    bool simple = true;                 // no two connections join the same two cages
   };
 
   const DesignTables& tables(std::size_t design) const;
+  // One design's verdict; appends its keys to `keys` when given (check() passes none, so that
+  // it never allocates).
+  PlanVerdict judge(const DesignTables& t, std::span<const DirectionCode> plan, std::vector<CageId>* keys) const;
 
   std::vector<DesignTables> designs_;
   std::size_t half_joints_ = 0;

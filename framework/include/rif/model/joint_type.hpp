@@ -159,6 +159,38 @@ class JointType : public Plugin {
   /// std::invalid_argument when `free_of_a` is not in free_directions(ctx).
   virtual std::vector<Cutter> cutters(const JointContext& ctx, Direction free_of_a) const = 0;
 
+  /// The same joint (same free direction `free_of_a`, same contact) with the roles of the two
+  /// parts exchanged: the part that cutters() gives the added material (a tenon) gets the
+  /// pocket, and the other part the added material; nullopt when the type cannot exchange them
+  /// there and keep the joint's free direction. The geometry stage uses it to keep a tenon off
+  /// a face that must stay flat (paper section 7: an unused tenon pointing down unsettles a
+  /// leg on the ground). Throws like cutters() when `free_of_a` is not free at ctx.
+  ///
+  /// The default asks the type for the joint with the parts' sides exchanged (B as the first
+  /// part, leaving along -free_of_a, which is the same motion) and keeps it when that moves the
+  /// added material to the other part: right for types that put their added material on a
+  /// fixed side (a dovetail's tail on A), and nullopt for those whose roles follow the contact
+  /// (a tenon always grows from the part that ends there: override it) or that add to both.
+  virtual std::optional<std::vector<Cutter>> swapped_cutters(const JointContext& ctx, Direction free_of_a) const {
+    require_free(ctx, free_of_a, "joint type");
+    const std::optional<JointContext> other = make_joint_context(ctx.b, ctx.a);
+    if (!other) return std::nullopt;
+    bool allowed = false;
+    for (Direction d : free_directions(*other)) allowed = allowed || d == opposite(free_of_a);
+    if (!allowed) return std::nullopt;
+    const auto adds_on = [](const std::vector<Cutter>& cs, JointPart p) {
+      for (const Cutter& c : cs)
+        if (c.op == CutterOp::Add && c.part == p) return true;
+      return false;
+    };
+    std::vector<Cutter> out = cutters(*other, opposite(free_of_a));
+    for (Cutter& c : out) c.part = c.part == JointPart::A ? JointPart::B : JointPart::A;
+    const std::vector<Cutter> before = cutters(ctx, free_of_a);
+    for (JointPart p : {JointPart::A, JointPart::B})
+      if (adds_on(before, p) && !adds_on(out, p)) return out;
+    return std::nullopt;
+  }
+
  protected:
   /// Throws std::invalid_argument unless `free_of_a` is one of free_directions(ctx); for the
   /// implementations of cutters().

@@ -1,0 +1,59 @@
+#pragma once
+/// @file Exhaustive search over the half-joint subgraphs' direction choices (m^g), with sound
+/// pruning by PlanChecker::may_complete: the proof side of planning. When it finishes without a
+/// plan, no plan exists on that decomposition and those poses under the checker's rules (e.g.
+/// "at most one key per design"), which a strategy reports as proven rather than not found.
+///
+/// Variables are the subgraphs; each takes one of its `solutions`. They are tried in an order
+/// that decides whole cages early (a cage's rows are final once all its connections are
+/// assigned), which is what makes the pruning bite.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "rif/analysis/plan_check.hpp"
+#include "rif/model/joint_graph.hpp"
+
+namespace rif {
+
+/// Limits of one search.
+struct PlanSearchOptions {
+  /// Wall-clock budget in seconds (0: none).
+  double seconds = 10.0;
+  /// Most search nodes (assignments tried; 0: none).
+  std::size_t max_nodes = 0;
+};
+
+/// How a search ended.
+enum class PlanSearchStatus {
+  Found,      ///< `codes` is a plan the checker calls valid
+  Exhausted,  ///< every assignment was ruled out: no plan exists (proof)
+  Budget,     ///< stopped by the budget: unknown
+};
+
+/// The outcome.
+struct PlanSearchResult {
+  /// The status.
+  PlanSearchStatus status = PlanSearchStatus::Budget;
+  /// The plan when found (one code per half joint).
+  std::vector<DirectionCode> codes;
+  /// Assignments tried.
+  std::size_t nodes = 0;
+  /// Seconds spent.
+  double seconds = 0.0;
+};
+
+/// The subgraph order used by exhaustive_plan_search: greedily the subgraph that completes the
+/// most cages, ties to the lower index.
+std::vector<std::size_t> decisive_subgraph_order(const JointGraphModel& model);
+
+/// Depth-first search over every combination of subgraph solutions, pruned by
+/// checker.may_complete on every design after each assignment, leaves judged by
+/// checker.check. `initial`, when given, fixes the subgraphs whose half joints it assigns (all
+/// of a subgraph's half joints, or none): the search is then over the rest.
+PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const PlanChecker& checker,
+                                        const PlanSearchOptions& options,
+                                        std::span<const DirectionCode> initial = {});
+
+}  // namespace rif

@@ -1,0 +1,577 @@
+#include "co_construction.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <map>
+#include <set>
+
+#include "rif/analysis/plan_search.hpp"
+#include "rif/model/substructures.hpp"
+#include "rif/plugin/registry.hpp"
+
+namespace rif::plugins::interlocking {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using pipeline::PlanningProblem;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// One run of the tree-guided search on one problem.
+struct Attempt {
+  PlanSearchStatus status = PlanSearchStatus::Budget;
+  std::vector<DirectionCode> codes;
+  std::size_t candidates = 0;
+  std::size_t backtracks = 0;
+  // Nodes at which no choice formed an LIG in all their designs.
+  std::size_t without_lig = 0;
+  // Cages of those nodes, with how often: where to break an association.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> trouble;
+};
+
+// The co-construction search: breadth-first over the tree's nodes, each node's still-free
+// subgraphs enumerated together; choices that make the node an LIG in every design that has it
+// come first, those with backward dependency before the others. Unless `strict_lig`, the other
+// feasible choices follow, so the search stays complete: when it ends without a plan, none
+// exists (a proof). Every choice must pass PlanChecker::may_complete, which is what keeps the
+// search small.
+class TreePlanner {
+ public:
+  TreePlanner(const PlanningProblem& p, const PlanChecker& checker, const CoConstruction::Options& o,
+              Clock::time_point deadline)
+      : p_(p), o_(o), deadline_(deadline), checker_(checker) {
+    subs_ = find_substructures(p.decomposition, p.model, o.max_cycle);
+    forest_ = build_co_construction_tree(p.decomposition, subs_);
+    codes_.assign(p.model.half_joints.size(), kUnassigned);
+    assigned_.assign(p.model.subgraphs.size(), false);
+    key_of_.assign(forest_.nodes.size(), {});
+    const std::vector<std::size_t> decisive = decisive_subgraph_order(p.model);
+    rank_.assign(p.model.subgraphs.size(), 0);
+    for (std::size_t r = 0; r < decisive.size(); ++r) rank_[decisive[r]] = r;
+  }
+
+  const std::vector<Substructure>& substructures() const { return subs_; }
+  const CoConstructionForest& forest() const { return forest_; }
+
+  Attempt run() {
+    Attempt a;
+    attempt_ = &a;
+    budget_hit_ = false;
+    const bool ok = plan_node(0);
+    a.status = ok ? PlanSearchStatus::Found : (budget_hit_ ? PlanSearchStatus::Budget : PlanSearchStatus::Exhausted);
+    if (ok) a.codes = codes_;
+    attempt_ = nullptr;
+    return a;
+  }
+
+  // The LIGs each design's plan forms, for the plan's output: every tree node whose instance
+  // interlocks with one local key under `codes`.
+  std::vector<std::vector<LigGroup>> describe(std::span<const DirectionCode> codes) const {
+    std::vector<std::vector<LigGroup>> out(p_.decomposition.designs.size());
+    std::map<std::pair<std::size_t, std::uint32_t>, int> where;  // (node, design) -> group
+    for (std::size_t i = 0; i < forest_.nodes.size(); ++i) {
+      const Substructure& s = subs_[forest_.nodes[i].substructure];
+      for (const SubstructureInstance& in : s.instances) {
+        const GroupCheck g = checker_.check_group(in.design.value, in.cages, codes);
+        if (!g.complete || !g.interlocking || std::popcount(g.keys) != 1) continue;
+        LigGroup lig;
+        lig.node = i;
+        lig.cages = in.cages;
+        lig.key = in.cages[static_cast<std::size_t>(std::countr_zero(g.keys))];
+        const int parent = forest_.nodes[i].parent;
+        if (parent >= 0) {
+          const auto it = where.find({static_cast<std::size_t>(parent), in.design.value});
+          if (it != where.end()) {
+            lig.parent = it->second;
+            const LigGroup& pg = out[in.design.value][static_cast<std::size_t>(it->second)];
+            lig.immobilizes_parent = immobilizes(in.design.value, pg.cages, pg.key, in.cages, codes);
+          }
+        }
+        where[{i, in.design.value}] = static_cast<int>(out[in.design.value].size());
+        out[in.design.value].push_back(std::move(lig));
+      }
+    }
+    return out;
+  }
+
+  std::vector<TreeNode> tree() const {
+    std::vector<TreeNode> out;
+    for (const CoConstructionNode& n : forest_.nodes) {
+      TreeNode t;
+      t.parts = subs_[n.substructure].parts;
+      for (const SubstructureInstance& in : subs_[n.substructure].instances) t.designs.push_back(in.design);
+      t.parent = n.parent;
+      out.push_back(std::move(t));
+    }
+    return out;
+  }
+
+ private:
+  bool out_of_time() {
+    if (Clock::now() > deadline_ || (o_.tree_candidates && attempt_ && attempt_->candidates > o_.tree_candidates))
+      budget_hit_ = true;
+    return budget_hit_;
+  }
+
+  // Whether the child's joints immobilize the parent's local key: in the union of the two
+  // groups, the key can no longer move alone.
+  bool immobilizes(std::uint32_t design, const std::vector<CageId>& parent_cages, CageId parent_key,
+                   const std::vector<CageId>& child_cages, std::span<const DirectionCode> codes) const {
+    std::vector<CageId> both = parent_cages;
+    for (const CageId c : child_cages)
+      if (std::find(both.begin(), both.end(), c) == both.end()) both.push_back(c);
+    if (both.size() > 64) return false;
+    const GroupCheck g = checker_.check_group(design, both, codes);
+    if (!g.complete) return false;
+    const std::size_t at = static_cast<std::size_t>(std::find(both.begin(), both.end(), parent_key) - both.begin());
+    return ((g.keys >> at) & 1U) == 0;
+  }
+
+  void assign(std::size_t sg, std::size_t solution) {
+    const JointSubgraph& sub = p_.model.subgraphs[sg];
+    for (std::size_t t = 0; t < sub.half_joints.size(); ++t)
+      codes_[sub.half_joints[t].value] = code_of(sub.solutions[solution][t]);
+    assigned_[sg] = true;
+  }
+  void unassign(std::size_t sg) {
+    for (const HalfJointId h : p_.model.subgraphs[sg].half_joints) codes_[h.value] = kUnassigned;
+    assigned_[sg] = false;
+  }
+
+  bool feasible() const {
+    for (std::size_t di = 0; di < checker_.design_count(); ++di)
+      if (!checker_.may_complete(di, codes_)) return false;
+    return true;
+  }
+
+  // A feasible choice at one node and how good it is for the paper's constraints.
+  struct Choice {
+    std::vector<std::size_t> solutions;
+    bool lig = false;            // an LIG in every design that has the node
+    std::size_t ligs = 0;        // designs where it is an LIG
+    std::size_t dependent = 0;   // designs where it immobilizes the parent's local key
+  };
+
+  // LIG status of node i under the current codes; `keys` gets the local key per instance
+  // (invalid where it is no LIG).
+  void evaluate(std::size_t i, Choice& c, std::vector<CageId>& keys) const {
+    const CoConstructionNode& node = forest_.nodes[i];
+    const Substructure& s = subs_[node.substructure];
+    keys.assign(s.instances.size(), CageId());
+    c.ligs = 0;
+    c.dependent = 0;
+    for (std::size_t u = 0; u < s.instances.size(); ++u) {
+      const SubstructureInstance& in = s.instances[u];
+      const GroupCheck g = checker_.check_group(in.design.value, in.cages, codes_);
+      if (!g.complete || !g.interlocking || std::popcount(g.keys) != 1) continue;
+      ++c.ligs;
+      keys[u] = in.cages[static_cast<std::size_t>(std::countr_zero(g.keys))];
+    }
+    c.lig = c.ligs == s.instances.size();
+    if (!c.lig || node.parent < 0 || o_.dependency == "off") return;
+    const std::size_t parent = static_cast<std::size_t>(node.parent);
+    const Substructure& ps = subs_[forest_.nodes[parent].substructure];
+    for (std::size_t u = 0; u < s.instances.size(); ++u) {
+      for (std::size_t v = 0; v < ps.instances.size(); ++v) {
+        if (ps.instances[v].design != s.instances[u].design || !key_of_[parent].size() || !key_of_[parent][v].valid())
+          continue;
+        if (immobilizes(s.instances[u].design.value, ps.instances[v].cages, key_of_[parent][v], s.instances[u].cages,
+                        codes_))
+          ++c.dependent;
+      }
+    }
+  }
+
+  bool plan_node(std::size_t i) {
+    if (i == forest_.nodes.size()) return complete_rest();
+    if (out_of_time()) return false;
+    const Substructure& s = subs_[forest_.nodes[i].substructure];
+    // The node's free subgraphs, decisive ones first; those beyond the choice cap are left to
+    // later nodes or to the completion (deferred, never dropped, so the search stays complete).
+    std::vector<std::size_t> free;
+    for (const std::size_t sg : s.subgraphs)
+      if (!assigned_[sg]) free.push_back(sg);
+    std::sort(free.begin(), free.end(), [&](std::size_t a, std::size_t b) { return rank_[a] < rank_[b]; });
+    std::size_t product = 1, keep = 0;
+    for (; keep < free.size(); ++keep) {
+      const std::size_t m = p_.model.subgraphs[free[keep]].solutions.size();
+      if (m == 0) return false;  // no direction at all: nothing below can work
+      if (keep > 0 && product * m > o_.node_choices) break;
+      product *= m;
+    }
+    free.resize(keep);
+
+    std::vector<Choice> choices;
+    std::vector<std::size_t> at(free.size(), 0);
+    std::vector<CageId> keys;
+    for (std::size_t n = 0;; ++n) {
+      ++attempt_->candidates;
+      for (std::size_t f = 0; f < free.size(); ++f) assign(free[f], at[f]);
+      if (feasible()) {
+        Choice c;
+        c.solutions = at;
+        evaluate(i, c, keys);
+        const bool keep_it = c.lig ? (o_.dependency != "require" || c.dependent > 0 || forest_.nodes[i].parent < 0)
+                                   : !o_.strict_lig;
+        if (keep_it) choices.push_back(std::move(c));
+      }
+      for (const std::size_t sg : free) unassign(sg);
+      std::size_t f = 0;
+      while (f < free.size() && ++at[f] == p_.model.subgraphs[free[f]].solutions.size()) at[f++] = 0;
+      if (f == free.size()) break;
+      if (n % 256 == 255 && out_of_time()) return false;
+    }
+    // LIG in every design first, with backward dependency before without; then choices that
+    // make LIGs in fewer designs.
+    std::stable_sort(choices.begin(), choices.end(), [](const Choice& a, const Choice& b) {
+      if (a.lig != b.lig) return a.lig;
+      if (a.dependent != b.dependent) return a.dependent > b.dependent;
+      return a.ligs > b.ligs;
+    });
+    if (choices.empty() || !choices.front().lig) {
+      ++attempt_->without_lig;
+      for (const SubstructureInstance& in : s.instances)
+        for (const CageId c : in.cages) ++attempt_->trouble[{in.design.value, c.value}];
+    }
+    if (choices.empty() && o_.strict_lig) {
+      // The paper's rule with nothing that forms an LIG: pass the node over.
+      key_of_[i].clear();
+      return plan_node(i + 1);
+    }
+    for (const Choice& c : choices) {
+      for (std::size_t f = 0; f < free.size(); ++f) assign(free[f], c.solutions[f]);
+      Choice again;
+      evaluate(i, again, key_of_[i]);
+      if (plan_node(i + 1)) return true;
+      key_of_[i].clear();
+      for (const std::size_t sg : free) unassign(sg);
+      ++attempt_->backtracks;
+      if (out_of_time()) return false;
+    }
+    return false;
+  }
+
+  bool complete_rest() {
+    PlanSearchOptions so;
+    so.seconds = std::max(0.0001, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+    const PlanSearchResult r = exhaustive_plan_search(p_.model, checker_, so, codes_);
+    attempt_->candidates += r.nodes;
+    if (r.status == PlanSearchStatus::Budget) budget_hit_ = true;
+    if (r.status != PlanSearchStatus::Found) return false;
+    codes_ = r.codes;
+    return true;
+  }
+
+  const PlanningProblem& p_;
+  const CoConstruction::Options& o_;
+  Clock::time_point deadline_;
+  const PlanChecker& checker_;
+  std::vector<Substructure> subs_;
+  CoConstructionForest forest_;
+  std::vector<DirectionCode> codes_;
+  std::vector<bool> assigned_;
+  std::vector<std::size_t> rank_;            // subgraph -> position in the decisive order
+  std::vector<std::vector<CageId>> key_of_;  // per node: its local key per instance, when formed
+  Attempt* attempt_ = nullptr;
+  bool budget_hit_ = false;
+};
+
+// The decomposition with one part instance turned by a symmetry S of its box (its cage stays
+// where it is), and that part's half joints recomputed: breaking the orientation association.
+Decomposition flip_instance(const Decomposition& d, std::uint32_t design, std::uint32_t cage, const Rotation& s) {
+  Decomposition out = d;
+  DecomposedCage& c = out.designs[design].cages[cage];
+  const Vec3i size = out.parts[c.part.value].size;
+  const Rotation r = c.pose.rotation * s;
+  const Box rotated = r.apply(Box{{0, 0, 0}, size});
+  c.pose = Transform{r, c.box.min - rotated.min};
+  const auto locations = joint_locations(out);
+  out.parts[c.part.value].joints = locations[c.part.value];
+  return out;
+}
+
+std::vector<Rotation> box_symmetries(const Vec3i& size) {
+  std::vector<Rotation> out;
+  for (const Rotation& s : Rotation::all()) {
+    if (s == Rotation()) continue;
+    const Vec3i m = s.apply(size);
+    if (Vec3i{std::abs(m.x), std::abs(m.y), std::abs(m.z)} == size) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+CoConstruction::CoConstruction(Options options)
+    : InterlockingStage("interlocking.co_construction", options.max_keys, options.joints), options_(std::move(options)) {}
+
+const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
+  static const config::Schema<Options> schema = [] {
+    config::Schema<Options> s("interlocking.co_construction options");
+    pipeline::add_common_fields(s);
+    s.field("max_cycle", &Options::max_cycle, "longest cycle taken as a substructure (3 or 4)").ge(3).le(4);
+    s.field("dependency", &Options::dependency, "backward dependency along tree edges: prefer, require or off")
+        .one_of({"prefer", "require", "off"});
+    s.field("node_choices", &Options::node_choices, "most choices enumerated at one tree node").ge(1);
+    s.field("strict_lig", &Options::strict_lig,
+            "the paper's rule: only choices that make a node an LIG (faster when it works, no proofs)");
+    s.field("tree_candidates", &Options::tree_candidates,
+            "candidates the tree order may look at before switching to the decisive order (0: no limit)");
+    s.field("time_budget", &Options::time_budget, "wall-clock budget of the whole planning, seconds").gt(0);
+    s.field("break_association", &Options::break_association, "break orientation associations when stuck");
+    s.field("max_association_breaks", &Options::max_association_breaks,
+            "most association breaks tried per decomposition");
+    s.field("try_alternatives", &Options::try_alternatives,
+            "try the co-decomposition's other results when the best cannot be planned");
+    s.field("minimize_keys", &Options::minimize_keys, "search for plans with fewer keys after the first");
+    s.field("key_search_seconds", &Options::key_search_seconds, "budget of each fewer-keys search, seconds").ge(0);
+    return s;
+  }();
+  return schema;
+}
+
+namespace {
+
+std::size_t infeasible_count(const JointGraphModel& m) { return m.search.infeasible_subgraphs; }
+
+// Subgraphs with no direction at all (Eq. 3 contradicts itself around a loop of connections
+// under the associated poses) make every plan impossible. Breaking the association of one
+// instance on such a loop splits its half joints and opens the loop; the instance and symmetry
+// that leave the fewest such subgraphs (then the fewest half joints) are taken, greedily.
+std::shared_ptr<const PlanningProblem> repair_infeasible(const CoConstruction& stage,
+                                                         std::shared_ptr<const PlanningProblem> p, std::size_t rank,
+                                                         std::size_t max_breaks, std::size_t& breaks) {
+  while (infeasible_count(p->model) > 0 && breaks < max_breaks) {
+    std::set<std::pair<std::uint32_t, std::uint32_t>> candidates;
+    for (const JointSubgraph& sub : p->model.subgraphs) {
+      if (!sub.solutions.empty()) continue;
+      for (const auto& list : p->model.connections)
+        for (const DesignConnection& c : list) {
+          const bool in = std::find(sub.half_joints.begin(), sub.half_joints.end(), c.half_a) != sub.half_joints.end();
+          if (!in) continue;
+          candidates.insert({c.design.value, c.cage_a.value});
+          candidates.insert({c.design.value, c.cage_b.value});
+        }
+    }
+    std::shared_ptr<const PlanningProblem> best;
+    for (const auto& [design, cage] : candidates) {
+      const PartId part = p->decomposition.designs[design].cages[cage].part;
+      for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
+        auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
+        if (!best || infeasible_count(q->model) < infeasible_count(best->model) ||
+            (infeasible_count(q->model) == infeasible_count(best->model) &&
+             q->model.half_joints.size() < best->model.half_joints.size()))
+          best = q;
+      }
+    }
+    if (!best || infeasible_count(best->model) >= infeasible_count(p->model)) break;
+    p = best;
+    ++breaks;
+  }
+  return p;
+}
+
+// The association break to try next after an exhausted search: every instance of the cages
+// the search had trouble with (all cages when it had none) turned by every symmetry of its
+// part's box, scored by the half-joint model it gives: fewest contradictory subgraphs, then the
+// largest search space m^g (the freedom a break buys), then fewest half joints.
+std::shared_ptr<const PlanningProblem> best_association_break(
+    const CoConstruction& stage, const std::shared_ptr<const PlanningProblem>& p, std::size_t rank,
+    const std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t>& trouble) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> where;
+  for (const auto& [w, count] : trouble) where.insert(w);
+  if (where.empty())
+    for (std::size_t di = 0; di < p->decomposition.designs.size(); ++di)
+      for (std::size_t c = 0; c < p->decomposition.designs[di].cages.size(); ++c)
+        where.insert({static_cast<std::uint32_t>(di), static_cast<std::uint32_t>(c)});
+  std::shared_ptr<const PlanningProblem> best;
+  auto better = [](const PlanningProblem& x, const PlanningProblem& y) {
+    if (x.model.search.infeasible_subgraphs != y.model.search.infeasible_subgraphs)
+      return x.model.search.infeasible_subgraphs < y.model.search.infeasible_subgraphs;
+    if (x.model.search.log10_space != y.model.search.log10_space)
+      return x.model.search.log10_space > y.model.search.log10_space + 1e-9;
+    return x.model.half_joints.size() < y.model.half_joints.size();
+  };
+  for (const auto& [design, cage] : where) {
+    const PartId part = p->decomposition.designs[design].cages[cage].part;
+    for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
+      auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
+      if (!best || better(*q, *best)) best = q;
+    }
+  }
+  // A break that buys nothing is not worth making.
+  if (best && !better(*best, *p)) return nullptr;
+  return best;
+}
+
+}  // namespace
+
+pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem> problem, pipeline::Context& ctx) const {
+  const Clock::time_point start = Clock::now();
+  const Clock::time_point deadline =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_budget));
+  pipeline::PlanOutcome out;
+  out.stats.strategy = "interlocking.co_construction";
+
+  // The decompositions to try, in order: the best one, then the alternatives (feedback to the
+  // co-decomposition instead of giving up).
+  std::vector<const Decomposition*> decompositions{&problem->decomposition};
+  const Decomposition& original = ctx.get<Decomposition>();
+  if (options_.try_alternatives)
+    for (const Decomposition& alt : original.alternatives) decompositions.push_back(&alt);
+
+  std::string failures;
+  bool any_budget = false;
+  for (std::size_t rank = 0; rank < decompositions.size() && Clock::now() < deadline; ++rank) {
+    std::shared_ptr<const PlanningProblem> current = rank == 0 ? problem : make_problem(*decompositions[rank], rank);
+    std::size_t breaks = 0;
+    if (options_.break_association)
+      current = repair_infeasible(*this, current, rank, options_.max_association_breaks, breaks);
+    std::string last;
+    for (;;) {
+      TreePlanner planner(*current, *current->checker, options_, deadline);
+      Attempt a = planner.run();
+      out.stats.candidates += a.candidates;
+      out.stats.backtracks += a.backtracks;
+      if (a.status == PlanSearchStatus::Found) {
+        out.codes = std::move(a.codes);
+        out.problem = current;
+        out.tree = planner.tree();
+        out.stats.association_breaks = breaks;
+        out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
+                             {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
+                             {"candidates", static_cast<double>(a.candidates)},
+                             {"backtracks", static_cast<double>(a.backtracks)},
+                             {"nodes_without_lig", static_cast<double>(a.without_lig)},
+                             {"decomposition_rank", static_cast<double>(rank)},
+                             {"association_breaks", static_cast<double>(breaks)},
+                             {"seconds_to_first_plan", since(start)}};
+        ctx.info("co_construction: " + std::to_string(planner.substructures().size()) + " substructures, " +
+                 std::to_string(planner.forest().nodes.size()) + " tree nodes, " + std::to_string(a.candidates) +
+                 " candidates, " + std::to_string(a.backtracks) + " backtracks, decomposition " + std::to_string(rank) +
+                 ", " + std::to_string(breaks) + " association breaks, first plan after " +
+                 std::to_string(since(start)) + " s");
+        break;
+      }
+      if (a.status == PlanSearchStatus::Budget && Clock::now() < deadline) {
+        // The tree's order is stuck in a large subtree: the decisive order, exhaustively, with
+        // the time left (complete, so an unsuccessful end is still a proof).
+        PlanSearchOptions so;
+        so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
+        const PlanSearchResult r = exhaustive_plan_search(current->model, *current->checker, so);
+        out.stats.candidates += r.nodes;
+        if (r.status == PlanSearchStatus::Found) {
+          out.codes = r.codes;
+          out.problem = current;
+          out.tree = planner.tree();
+          out.stats.association_breaks = breaks;
+          out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
+                               {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
+                               {"candidates", static_cast<double>(a.candidates + r.nodes)},
+                               {"backtracks", static_cast<double>(a.backtracks)},
+                               {"nodes_without_lig", static_cast<double>(a.without_lig)},
+                               {"decomposition_rank", static_cast<double>(rank)},
+                               {"association_breaks", static_cast<double>(breaks)},
+                               {"found_by_fallback", 1.0},
+                               {"seconds_to_first_plan", since(start)}};
+          ctx.info("co_construction: tree order over its candidate budget; the decisive order found a plan after " +
+                   std::to_string(r.nodes) + " nodes, " + std::to_string(since(start)) + " s");
+          break;
+        }
+        a.status = r.status;
+      }
+      if (a.status == PlanSearchStatus::Budget) {
+        any_budget = true;
+        last = "time budget spent";
+        break;
+      }
+      last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
+                                 : "proven impossible with " + std::to_string(current->model.search.infeasible_subgraphs) +
+                                       " contradictory subgraphs and these poses";
+      if (!options_.break_association || breaks >= options_.max_association_breaks) break;
+      // Exhausted on these poses: break the association that frees the search most.
+      auto next = best_association_break(*this, current, rank, a.trouble);
+      if (!next) break;
+      current = next;
+      ++breaks;
+    }
+    if (!out.codes.empty()) break;
+    failures += (failures.empty() ? "" : "; ") + std::string("decomposition ") + std::to_string(rank) + ": " + last +
+                " (" + std::to_string(breaks) + " association breaks)";
+  }
+
+  if (out.codes.empty()) {
+    out.failure = failures.empty() ? "time budget spent before any search" : failures;
+    if (!any_budget && !options_.strict_lig)
+      out.failure += "; every decomposition tried is proven impossible with at most " +
+                     std::to_string(problem->max_keys) + " keys per design under the association breaks tried";
+    out.stats.seconds = since(start);
+    return out;
+  }
+
+  // Fewer keys: search each lower bound on the largest key count until one is impossible.
+  const PlanningProblem& solved = *out.problem;
+  auto largest_keys = [&](std::span<const DirectionCode> codes) {
+    std::size_t most = 0;
+    for (std::size_t di = 0; di < solved.checker->design_count(); ++di)
+      most = std::max(most, solved.checker->check_design(di, codes).keys.size());
+    return most;
+  };
+  std::size_t most = largest_keys(out.codes);
+  out.stats.key_bound_note = "largest key count " + std::to_string(most) + " (first plan)";
+  if (options_.minimize_keys) {
+    while (most > 1) {
+      PlanCheckOptions co = solved.checker->options();
+      co.max_keys = most - 1;
+      const PlanChecker tighter(solved.decomposition, solved.model, co);
+      const Clock::time_point key_deadline =
+          Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.key_search_seconds));
+      CoConstruction::Options complete = options_;
+      complete.strict_lig = false;
+      TreePlanner planner(solved, tighter, complete, key_deadline);
+      const Attempt r = planner.run();
+      out.stats.candidates += r.candidates;
+      if (r.status == PlanSearchStatus::Found) {
+        out.codes = r.codes;
+        most = largest_keys(out.codes);
+        out.stats.key_bound_note = "largest key count " + std::to_string(most) + " (fewer-keys search)";
+        continue;
+      }
+      if (r.status == PlanSearchStatus::Exhausted) {
+        out.stats.fewer_keys_impossible = true;
+        out.stats.key_bound_note += "; proven minimal: no plan with at most " + std::to_string(most - 1) +
+                                    " keys per design on this decomposition and these poses (search exhausted after " +
+                                    std::to_string(r.candidates) + " candidates)";
+      } else {
+        out.stats.key_bound_note += "; no plan with at most " + std::to_string(most - 1) +
+                                    " keys per design found within " + std::to_string(options_.key_search_seconds) +
+                                    " s: not proven either way";
+      }
+      break;
+    }
+    if (most == 1) {
+      out.stats.fewer_keys_impossible = true;
+      out.stats.key_bound_note += "; one key per design is the least possible";
+    }
+  }
+  TreePlanner describer(solved, *solved.checker, options_, deadline);
+  out.ligs = describer.describe(out.codes);
+  out.stats.seconds = since(start);
+  ctx.info("co_construction: " + out.stats.key_bound_note);
+  return out;
+}
+
+}  // namespace rif::plugins::interlocking
+
+namespace rif::plugins {
+
+void register_interlocking_co_construction(Registry& registry) {
+  registry.add_plugin<interlocking::CoConstruction>(
+      PluginKind::Interlocking, "co_construction",
+      "the paper's co-construction: LIGs on substructures common to several designs, backward and multi-key "
+      "interlocking, with backtracking, association breaks, feedback to the co-decomposition and a fewer-keys search");
+}
+
+}  // namespace rif::plugins

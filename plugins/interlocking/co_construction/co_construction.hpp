@@ -1,0 +1,87 @@
+#pragma once
+/// @file interlocking.co_construction: the paper's co-construction of compatible joints
+/// (section 6.3) with the backward and multi-key interlocking models (6.1, 6.2), plus what the
+/// paper leaves out.
+///
+/// 1. Cyclic substructures (3- and 4-cycles) common to several designs with the same half-joint
+///    connections (rif/model/substructures.hpp).
+/// 2. The co-construction forest: greedy aggregation, substructures common to more designs
+///    first, several roots when needed.
+/// 3. Breadth-first planning with backtracking. At each node the still-free subgraphs of its
+///    half joints are enumerated (each choice satisfies Eq. 3 and the joint geometry by
+///    construction); a choice is kept when the substructure is a local interlocking group (one
+///    local key) in every design that has it, no functional-stability rule breaks, and no
+///    design becomes provably impossible (PlanChecker::may_complete). Choices where the node
+///    immobilizes its parent's local key (backward dependency) come first (`dependency:
+///    prefer`) or are the only ones (`require`). A node that can form no LIG is passed over.
+///    After the last node the remaining subgraphs are completed by exhaustive search, and the
+///    whole plan must pass the checker: each design interlocking with 1 to max_keys keys and
+///    disassemblable by straight-line removal.
+/// 4. When stuck: break the orientation association of a part instance that the failing nodes
+///    involve (flip it by a symmetry of its box, which moves and splits its half joints), then
+///    try the co-decomposition's other results (feedback instead of giving up).
+/// 5. Fewer keys (the paper "may not achieve minimal number of global keys"): exhaustive
+///    search for a plan with at most k - 1 keys per design, k the plan's largest key count, down
+///    to 1, within a budget; an exhausted search is a proof that fewer keys are impossible on
+///    that decomposition with those poses.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "rif/config/schema.hpp"
+#include "rif/pipeline/interlocking_stage.hpp"
+
+namespace rif::plugins::interlocking {
+
+/// The stage (see the file comment).
+class CoConstruction : public pipeline::InterlockingStage {
+ public:
+  /// The stage's options.
+  struct Options {
+    /// Most global keys per design.
+    std::size_t max_keys = 3;
+    /// The joint catalog, in order of preference.
+    std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+    /// Longest cycle taken as a substructure (3 or 4; the paper: 4).
+    std::size_t max_cycle = 4;
+    /// Backward dependency along tree edges: "prefer" (try such choices first), "require"
+    /// (only such choices), "off".
+    std::string dependency = "prefer";
+    /// Most choices enumerated at one node (the product of its free subgraphs' choices).
+    std::size_t node_choices = 4096;
+    /// Keep only the choices that make a node an LIG in all its designs (the paper's rule;
+    /// a node with none is passed over). Off (default): those choices come first and the other
+    /// feasible ones follow, so the search is complete and an unsuccessful one is a proof.
+    bool strict_lig = false;
+    /// Candidates the tree order may look at before the search switches to the decisive
+    /// order (still complete) for the rest of the time; 0: no limit.
+    std::size_t tree_candidates = 50000;
+    /// Wall-clock budget of the whole planning, seconds.
+    double time_budget = 60.0;
+    /// Break orientation associations when stuck.
+    bool break_association = true;
+    /// Most association breaks tried per decomposition.
+    std::size_t max_association_breaks = 12;
+    /// Try the co-decomposition's other results when the best one cannot be planned.
+    bool try_alternatives = true;
+    /// Search for plans with fewer keys after the first plan.
+    bool minimize_keys = true;
+    /// Budget of each fewer-keys search, seconds.
+    double key_search_seconds = 5.0;
+  };
+
+  /// Makes the stage.
+  explicit CoConstruction(Options options);
+  /// The schema of Options.
+  static const config::Schema<Options>& schema();
+
+ protected:
+  pipeline::PlanOutcome plan(std::shared_ptr<const pipeline::PlanningProblem> problem,
+                             pipeline::Context& ctx) const override;
+
+ private:
+  Options options_;
+};
+
+}  // namespace rif::plugins::interlocking

@@ -1,0 +1,158 @@
+// interlocking.co_construction on cases with known answers and on every shipped experiment, and
+// the conformance harness that runs every registered interlocking.* plugin on the same fixtures:
+// a plugin either publishes a plan the general analyzer accepts or says there is no solution
+// (exit 1); it never publishes a plan the analyzer rejects.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "rif/analysis/plan_check.hpp"
+#include "rif/model/joint_plan.hpp"
+#include "rif/pipeline/pipeline.hpp"
+#include "rif/pipeline/stage.hpp"
+#include "support/experiments.hpp"
+#include "support/files.hpp"
+
+namespace rif {
+namespace {
+
+// An experiment file over YAML cage designs, written into a scratch folder.
+std::string write_experiment(const std::string& name, const std::vector<std::pair<std::string, std::string>>& designs,
+                             const std::string& plan_stage) {
+  const std::string dir = test::scratch_dir("interlocking-" + name);
+  std::string cfg = "name: " + name + "\nseed: 1\nunits: mm\ndesigns:\n";
+  for (const auto& [design, cages] : designs) {
+    test::write_file(dir, design + ".yaml", "units: mm\ncages:\n" + cages);
+    cfg += "  - { name: " + design + ", cages: " + design + ".yaml }\n";
+  }
+  cfg += "pipeline:\n  - { id: cages, type: cage_fitters.yaml }\n  - { id: decomp, type: decomposers.bipartite }\n";
+  cfg += "  - { id: plan, type: " + plan_stage + " }\n";
+  return test::write_file(dir, name + "-experiment.yaml", cfg);
+}
+
+// A 3-cycle: a base, a post on it and a block touching both (the smallest LIG candidate).
+const char* kTriangle =
+    "  - { name: base,  box: [[0, 0, 0], [300, 100, 20]] }\n"
+    "  - { name: post,  box: [[0, 0, 20], [20, 100, 300]] }\n"
+    "  - { name: block, box: [[20, 0, 20], [120, 100, 120]] }\n";
+// The same, moved: a rigid transform of the first design, so every part is shared.
+const char* kTriangleMoved =
+    "  - { name: base,  box: [[1000, 0, 0], [1300, 100, 20]] }\n"
+    "  - { name: post,  box: [[1000, 0, 20], [1020, 100, 300]] }\n"
+    "  - { name: block, box: [[1020, 0, 20], [1120, 100, 120]] }\n";
+// Two boards, one on the other: each can always move alone, so two keys are the least.
+const char* kPair =
+    "  - { name: bottom, box: [[0, 0, 0], [300, 100, 20]] }\n"
+    "  - { name: top,    box: [[0, 0, 20], [300, 100, 40]] }\n";
+
+pipeline::ExperimentRun run(const std::string& config, const std::vector<std::string>& overrides = {}) {
+  pipeline::RunOptions options;
+  options.output_dir = test::scratch_dir("interlocking-run");
+  return pipeline::run_experiment(config, overrides, test::shared_registry(), options, "plan");
+}
+
+TEST(CoConstruction, TwoCopiesOfATriangleShareEverythingAndNeedOneKey) {
+  const auto r = run(write_experiment("triangles", {{"one", kTriangle}, {"two", kTriangleMoved}},
+                                      "interlocking.co_construction"));
+  const JointPlan& plan = r.context->get<JointPlan>();
+  EXPECT_EQ(plan.decomposition.parts.size(), 3u);
+  ASSERT_EQ(plan.designs.size(), 2u);
+  for (const DesignPlan& d : plan.designs) {
+    EXPECT_EQ(d.keys.size(), 1u) << d.design;
+    EXPECT_TRUE(d.interlocking) << d.design;
+    EXPECT_EQ(d.disassembly.status, DisassemblyStatus::Disassembled) << d.design;
+    // The whole design is one LIG: the tree's node forms it with the design's key.
+    ASSERT_EQ(d.ligs.size(), 1u) << d.design;
+    EXPECT_EQ(d.ligs[0].key, d.keys[0]);
+  }
+  EXPECT_TRUE(plan.stats.fewer_keys_impossible);
+  EXPECT_TRUE(judge_joint_plan(plan, 3).empty());
+}
+
+TEST(CoConstruction, TwoBoardsCannotHaveOneKeyAndThatIsProven) {
+  const std::string cfg = write_experiment("pair", {{"pair", kPair}}, "interlocking.co_construction");
+  try {
+    run(cfg, {"pipeline.plan.options.max_keys=1"});
+    FAIL() << "a two-part assembly planned with one key";
+  } catch (const pipeline::NoSolutionError& e) {
+    EXPECT_NE(std::string(e.what()).find("proven"), std::string::npos) << e.what();
+  }
+  const auto ok = run(cfg, {"pipeline.plan.options.max_keys=2"});
+  const JointPlan& plan = ok.context->get<JointPlan>();
+  EXPECT_EQ(plan.designs[0].keys.size(), 2u);
+}
+
+TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
+  for (const std::string& name : test::paper_experiments()) {
+    pipeline::RunOptions options;
+    options.output_dir = test::scratch_dir("co-construction-" + name);
+    const pipeline::ExperimentRun r = pipeline::run_experiment(test::source_path("configs/" + name + ".yaml"),
+                                                               {"pipeline.plan.options.key_search_seconds=0.5"},
+                                                               test::shared_registry(), options, "plan");
+    const JointPlan& plan = r.context->get<JointPlan>();
+    // One free direction per half joint, shared by every design that uses it.
+    ASSERT_EQ(plan.directions.size(), plan.model.half_joints.size()) << name;
+    // The analyzer, from the half joints' directions: Eq. 3 at every joint, the catalog's
+    // geometry, 1 to 3 keys, interlocking, straight-line disassembly.
+    for (const std::string& p : judge_joint_plan(plan, 3)) ADD_FAILURE() << name << ": " << p;
+    std::string line;
+    for (const DesignPlan& d : plan.designs) {
+      EXPECT_GE(d.keys.size(), 1u) << name << " " << d.design;
+      EXPECT_LE(d.keys.size(), 3u) << name << " " << d.design;
+      line += " " + d.design + ":" + std::to_string(d.keys.size());
+    }
+    double seconds = 0;
+    for (const auto& t : r.timings)
+      if (t.id == "plan") seconds = t.seconds;
+    std::printf("[co_construction] %-24s keys%s  %.3f s  %s\n", name.c_str(), line.c_str(), seconds,
+                plan.stats.key_bound_note.c_str());
+  }
+}
+
+TEST(CoConstruction, SameSeedSamePlanWhateverTheThreads) {
+  const std::string cfg = test::source_path("configs/shoe_rack_laundry_box.yaml");
+  std::vector<std::vector<Direction>> plans;
+  for (int threads : {1, 2}) {
+    pipeline::RunOptions options;
+    options.output_dir = test::scratch_dir("co-construction-threads");
+    options.threads = threads;
+    const auto r = pipeline::run_experiment(cfg, {"pipeline.plan.options.minimize_keys=false"}, test::shared_registry(),
+                                            options, "plan");
+    plans.push_back(r.context->get<JointPlan>().directions);
+  }
+  EXPECT_EQ(plans[0], plans[1]);
+}
+
+TEST(InterlockingConformance, EveryStrategyPublishesOnlyPlansTheAnalyzerAccepts) {
+  std::vector<std::string> strategies;
+  for (const PluginInfo* info : test::shared_registry().list())
+    if (info->kind == PluginKind::Interlocking) strategies.push_back(info->full_name());
+  ASSERT_FALSE(strategies.empty());
+  for (const std::string& s : strategies) {
+    const std::vector<std::string> configs = {
+        write_experiment("conf-triangles", {{"one", kTriangle}, {"two", kTriangleMoved}}, s),
+        write_experiment("conf-pair", {{"pair", kPair}}, s),
+    };
+    std::size_t solved = 0;
+    for (const std::string& cfg : configs) {
+      try {
+        const auto r = run(cfg);
+        const JointPlan& plan = r.context->get<JointPlan>();
+        EXPECT_EQ(plan.stats.strategy, s);
+        for (const std::string& p : judge_joint_plan(plan, 3)) ADD_FAILURE() << s << " " << cfg << ": " << p;
+        ++solved;
+      } catch (const pipeline::NoSolutionError& e) {
+        // Allowed (a strategy may fail), but it must say why.
+        EXPECT_GT(std::string(e.what()).size(), s.size() + 10) << s;
+      }
+    }
+    std::printf("[conformance] %-36s solved %zu of %zu fixtures\n", s.c_str(), solved, configs.size());
+    if (s == "interlocking.co_construction") EXPECT_EQ(solved, configs.size());
+  }
+}
+
+}  // namespace
+}  // namespace rif

@@ -1,0 +1,148 @@
+// PlanChecker, the fast judge every interlocking strategy calls, against the general analyzer
+// (blocking graphs from the assembly, find_keys, is_interlocking, the straight-line planner) on
+// random complete plans of every shipped experiment; and may_complete's soundness: it never
+// rules out a partial plan that has a valid completion.
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rif/analysis/assembly_analysis.hpp"
+#include "rif/analysis/disassembly.hpp"
+#include "rif/analysis/interlocking.hpp"
+#include "rif/analysis/plan_check.hpp"
+#include "rif/model/joint_plan.hpp"
+#include "support/experiments.hpp"
+#include <cstdio>
+
+namespace rif {
+namespace {
+
+// The assembly of design `di` under `codes`: cages as parts, connections as joints.
+Assembly assembly_of(const Decomposition& d, const JointGraphModel& m, std::size_t di,
+                     const std::vector<DirectionCode>& codes) {
+  Assembly a;
+  for (const DecomposedCage& c : d.designs[di].cages) a.parts.push_back({c.label, c.box});
+  for (const DesignConnection& c : m.connections[di]) {
+    const Direction local = kAllDirections[static_cast<std::size_t>(codes[c.half_a.value])];
+    a.joints.push_back({c.cage_a.value, c.cage_b.value, d.designs[di].cages[c.cage_a.value].pose.rotation.apply(local)});
+  }
+  return a;
+}
+
+TEST(PlanChecker, AgreesWithTheGeneralAnalyzerOnRandomPlans) {
+  std::size_t compared = 0, valid = 0, assemblable = 0, interlocking = 0;
+  for (const std::string& name : test::paper_experiments()) {
+    const test::PlannedExperiment e = test::experiment_problem(name);
+    const PlanChecker checker(e.decomposition, e.model, {.max_keys = 64});
+    std::mt19937_64 rng(7);
+    std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+    for (int trial = 0; trial < 300; ++trial) {
+      bool empty = false;
+      for (const JointSubgraph& sub : e.model.subgraphs) {
+        if (sub.solutions.empty()) {
+          empty = true;
+          break;
+        }
+        const auto& sol = sub.solutions[rng() % sub.solutions.size()];
+        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
+      }
+      if (empty) break;  // a contradictory subgraph: no complete plan to compare
+      for (std::size_t di = 0; di < e.decomposition.designs.size(); ++di) {
+        const DesignCheck fast = checker.check_design(di, codes);
+        const Assembly a = assembly_of(e.decomposition, e.model, di, codes);
+        const DisassemblyPlan plan = plan_disassembly(a);
+        const InterlockingReport report = analyze_interlocking(blocking_graphs(a));
+        ++compared;
+        const bool general_assemblable = plan.status == DisassemblyStatus::Disassembled;
+        ASSERT_NE(fast.verdict, PlanVerdict::NonCompatible) << name;
+        ASSERT_EQ(fast.verdict != PlanVerdict::NonAssemblable, general_assemblable)
+            << name << " design " << di << " trial " << trial;
+        if (!general_assemblable) continue;
+        ++assemblable;
+        std::vector<CageId> keys;
+        for (const std::size_t k : report.keys.members()) keys.push_back(CageId(static_cast<CageId::value_type>(k)));
+        ASSERT_EQ(fast.keys, keys) << name << " design " << di;
+        const bool general_ok = report.interlocking && !keys.empty();
+        ASSERT_EQ(fast.verdict == PlanVerdict::Valid, general_ok) << name << " design " << di;
+        interlocking += general_ok;
+        valid += fast.verdict == PlanVerdict::Valid;
+      }
+    }
+  }
+  std::printf("[plan check] %zu design plans compared, %zu assemblable, %zu interlocking\n", compared, assemblable,
+              interlocking);
+  EXPECT_GT(compared, 1000u);
+  // The comparison must see both outcomes of each check to mean anything.
+  EXPECT_GT(assemblable, 0u);
+  EXPECT_LT(assemblable, compared);
+  EXPECT_GT(interlocking, 0u);
+  EXPECT_EQ(valid, interlocking);
+}
+
+TEST(PlanChecker, MayCompleteNeverRulesOutAValidPlan) {
+  // Take valid complete plans (found by random sampling), then erase random subgraphs: every
+  // such partial plan has a valid completion (the original), so may_complete must say maybe.
+  std::size_t partials = 0;
+  for (const std::string& name : test::paper_experiments()) {
+    const test::PlannedExperiment e = test::experiment_problem(name);
+    const PlanChecker checker(e.decomposition, e.model, {.max_keys = 3});
+    std::mt19937_64 rng(11);
+    std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+    std::size_t found = 0;
+    for (int trial = 0; trial < 200000 && found < 20; ++trial) {
+      bool empty = false;
+      for (const JointSubgraph& sub : e.model.subgraphs) {
+        if (sub.solutions.empty()) {
+          empty = true;
+          break;
+        }
+        const auto& sol = sub.solutions[rng() % sub.solutions.size()];
+        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
+      }
+      if (empty) break;
+      if (checker.check(codes) != PlanVerdict::Valid) continue;
+      ++found;
+      for (int k = 0; k < 20; ++k) {
+        std::vector<DirectionCode> partial = codes;
+        for (const JointSubgraph& sub : e.model.subgraphs)
+          if (rng() % 2)
+            for (const HalfJointId h : sub.half_joints) partial[h.value] = kUnassigned;
+        for (std::size_t di = 0; di < checker.design_count(); ++di)
+          ASSERT_TRUE(checker.may_complete(di, partial)) << name << " design " << di;
+        ++partials;
+      }
+    }
+  }
+  std::printf("[plan check] %zu partial plans of valid plans, none ruled out\n", partials);
+  EXPECT_GT(partials, 0u);
+}
+
+TEST(PlanChecker, MayCompleteRulesOutHopelessPartialPlans) {
+  // On a design, a partial plan that already gives more than max_keys sure keys is hopeless.
+  const test::PlannedExperiment e = test::experiment_problem("step_ladder_chair");
+  const PlanChecker strict(e.decomposition, e.model, {.max_keys = 1});
+  std::mt19937_64 rng(3);
+  std::size_t ruled_out = 0, tried = 0;
+  std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+  for (int trial = 0; trial < 2000; ++trial) {
+    for (const JointSubgraph& sub : e.model.subgraphs) {
+      const auto& sol = sub.solutions[rng() % sub.solutions.size()];
+      for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
+    }
+    for (std::size_t di = 0; di < strict.design_count(); ++di) {
+      ++tried;
+      const bool maybe = strict.may_complete(di, codes);
+      // With everything assigned, may_complete is a necessary condition of validity...
+      if (strict.check_design(di, codes).verdict == PlanVerdict::Valid) ASSERT_TRUE(maybe);
+      ruled_out += !maybe;
+    }
+  }
+  // ... and it does rule out most random complete plans (most have several keys).
+  EXPECT_GT(ruled_out, tried / 2);
+}
+
+}  // namespace
+}  // namespace rif

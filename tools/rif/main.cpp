@@ -3,6 +3,7 @@
 //   rif validate CONFIG
 //   rif analyze FILE [--json] [--max-states N]
 //   rif plugins [--json]
+//   rif verify OUT [--json] [--clearance MM]
 // Exit codes: 0 done, 1 no solution under the constraints, 2 bad input or config, 3 internal error.
 
 #include <CLI/CLI.hpp>
@@ -21,6 +22,10 @@
 #include "rif/io/assembly_yaml.hpp"
 #include "rif/io/puz.hpp"
 #include "rif/io/result_json.hpp"
+#include "rif/io/result_write.hpp"
+#include "rif/analysis/geometric_check.hpp"
+#include "rif/model/joint_plan.hpp"
+#include "verify_command.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
 #include "rif/plugin/registry.hpp"
@@ -194,6 +199,39 @@ int cmd_run(const RunFlags& flags) {
   run["warnings"] = ctx.warnings();
   std::ofstream(staging / "run.json") << run.dump(2) << "\n";
 
+  // The plan, when a strategy made one, as result.json (DESIGN.md section 5); part meshes are
+  // named when an exporter wrote them.
+  if (ctx.has<rif::JointPlan>()) {
+    const rif::JointPlan& plan = ctx.get<rif::JointPlan>();
+    rif::io::ResultInfo info;
+    info.config = fs::absolute(flags.config).lexically_normal().string();
+    info.seed = ctx.seed();
+    info.timings = timings;
+    bool meshes = !plan.decomposition.parts.empty();
+    for (const rif::DecompositionPart& p : plan.decomposition.parts) {
+      const std::string rel = "parts/" + p.name + ".stl";
+      info.part_meshes.push_back(fs::exists(staging / rel) ? rel : "");
+      if (info.part_meshes.back().empty()) meshes = false;
+    }
+    rif::io::write_result_json((staging / "result.json").string(), plan, info);
+    // With the part solids written, the independent geometric check judges the output before
+    // it replaces OUT: a plan whose geometry does not hold up is an error, not a result.
+    if (meshes) {
+      const rif::GeometricReport report = rif::check_output_dir(staging.string());
+      std::ofstream(staging / "verification.txt") << rif::to_text(report);
+      if (!report.ok) {
+        const fs::path failed = out.parent_path() / (out.filename().string() + ".failed");
+        std::error_code rm;
+        fs::remove_all(failed, rm);
+        fs::rename(staging, failed);
+        cleanup.dir.clear();
+        std::cerr << rif::to_text(report);
+        throw std::logic_error("the geometric verification of the output failed (kept in " + failed.string() + ")");
+      }
+      if (!flags.quiet) std::cerr << "rif: geometric verification passed (" << report.designs.size() << " designs)\n";
+    }
+  }
+
   std::error_code ec;
   fs::remove_all(out, ec);
   fs::rename(staging, out);
@@ -233,6 +271,14 @@ int main(int argc, char** argv) {
   analyze->add_flag("--json", analyze_json, "print JSON");
   analyze->add_option("--max-states", max_states, "search bound for voxel disassembly")->check(CLI::PositiveNumber);
 
+  std::string verify_dir;
+  bool verify_json = false;
+  double verify_clearance = 0.2;
+  CLI::App* verify = app.add_subcommand("verify", "independent geometric check of a run's output (parts/*.stl + result.json)");
+  verify->add_option("out", verify_dir, "an OUT folder written by rif run")->required();
+  verify->add_flag("--json", verify_json, "print JSON");
+  verify->add_option("--clearance", verify_clearance, "per-side clearance of the joints, mm")->check(CLI::NonNegativeNumber);
+
   bool plugins_json = false;
   CLI::App* plugins = app.add_subcommand("plugins", "list the registered plugins and their options");
   plugins->add_flag("--json", plugins_json, "print JSON");
@@ -249,6 +295,7 @@ int main(int argc, char** argv) {
     if (*validate) return cmd_validate(validate_config, validate_overrides);
     if (*analyze) return cmd_analyze(analyze_file, analyze_json, max_states);
     if (*plugins) return cmd_plugins(plugins_json);
+    if (*verify) return rif::cli::run_verify_command(verify_dir, verify_json, verify_clearance, std::cout, std::cerr);
   } catch (const rif::config::ConfigError& e) {
     return report_config_error(e);
   } catch (const rif::pipeline::NoSolutionError& e) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "rif/analysis/assembly_analysis.hpp"
@@ -214,9 +215,13 @@ std::vector<Assembly> read_result_designs(const std::string& path) {
       if (d.contains("keys") && d["keys"].is_array()) {
         for (const json& k : d["keys"]) {
           const std::string kid = k.is_string() ? k.get<std::string>() : "";
-          const auto it = placements_of.find(kid);
-          if (it == placements_of.end()) r.error(at + ".keys", "key '" + kid + "' is not placed in this design");
-          else a.declared_keys.push_back(it->second);
+          // A key is a part id (its first placement) or a placement's name ("P3#2").
+          std::optional<std::size_t> found;
+          if (const auto it = placements_of.find(kid); it != placements_of.end()) found = it->second;
+          for (std::size_t i = 0; i < a.parts.size() && !found; ++i)
+            if (a.parts[i].name == kid) found = i;
+          if (!found) r.error(at + ".keys", "key '" + kid + "' is not placed in this design");
+          else a.declared_keys.push_back(*found);
         }
       }
       for (const std::string& problem : validate(a)) r.error(at, problem);

@@ -23,6 +23,7 @@
 #include "rif/io/puz.hpp"
 #include "rif/io/result_json.hpp"
 #include "rif/io/result_write.hpp"
+#include "rif/io/stats_table.hpp"
 #include "rif/analysis/geometric_check.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "verify_command.hpp"
@@ -214,6 +215,10 @@ int cmd_run(const RunFlags& flags) {
       if (info.part_meshes.back().empty()) meshes = false;
     }
     rif::io::write_result_json((staging / "result.json").string(), plan, info);
+    // The paper's Table 1 for this run, beside the paper's own figures.
+    const std::string table = rif::io::stats_markdown(plan, timings, config.name);
+    std::ofstream(staging / "stats.md") << table;
+    if (!flags.quiet) std::cerr << table;
     // With the part solids written, the independent geometric check judges the output before
     // it replaces OUT: a plan whose geometry does not hold up is an error, not a result.
     if (meshes) {

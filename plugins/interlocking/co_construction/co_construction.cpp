@@ -319,6 +319,8 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
             "the paper's rule: only choices that make a node an LIG (faster when it works, no proofs)");
     s.field("tree_candidates", &Options::tree_candidates,
             "candidates the tree order may look at before switching to the decisive order (0: no limit)");
+    s.field("fallback_nodes", &Options::fallback_nodes,
+            "search nodes of the decisive order before breaking an association instead (0: no limit)");
     s.field("time_budget", &Options::time_budget, "wall-clock budget of the whole planning, seconds").gt(0);
     s.field("break_association", &Options::break_association, "break orientation associations when stuck");
     s.field("max_association_breaks", &Options::max_association_breaks,
@@ -460,6 +462,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
         // the time left (complete, so an unsuccessful end is still a proof).
         PlanSearchOptions so;
         so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
+        so.max_nodes = options_.fallback_nodes;
         const PlanSearchResult r = exhaustive_plan_search(current->model, *current->checker, so);
         out.stats.candidates += r.nodes;
         if (r.status == PlanSearchStatus::Found) {
@@ -483,13 +486,15 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
         a.status = r.status;
       }
       if (a.status == PlanSearchStatus::Budget) {
+        // Not proven impossible, only slow: a break of the association may still open an
+        // easier space, so go on as after an exhausted search while time remains.
         any_budget = true;
-        last = "time budget spent";
-        break;
+        last = "not found within the search budgets";
+        if (Clock::now() >= deadline) break;
+      } else {
+        last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
+                                   : "proven impossible with these poses";
       }
-      last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
-                                 : "proven impossible with " + std::to_string(current->model.search.infeasible_subgraphs) +
-                                       " contradictory subgraphs and these poses";
       if (!options_.break_association || breaks >= options_.max_association_breaks) break;
       // Exhausted on these poses: break the association that frees the search most.
       auto next = best_association_break(*this, current, rank, a.trouble);

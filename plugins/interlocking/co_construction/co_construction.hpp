@@ -56,7 +56,10 @@ class CoConstruction : public pipeline::InterlockingStage {
     bool strict_lig = false;
     /// Candidates the tree order may look at before the search switches to the decisive
     /// order (still complete) for the rest of the time; 0: no limit.
-    std::size_t tree_candidates = 50000;
+    std::size_t tree_candidates = 3000;
+    /// Search nodes the decisive order may use after the tree order's budget, before the
+    /// planner breaks an association instead (0: no limit, i.e. until a proof or the time).
+    std::size_t fallback_nodes = 20000;
     /// Wall-clock budget of the whole planning, seconds.
     double time_budget = 60.0;
     /// Break orientation associations when stuck.

@@ -1,0 +1,128 @@
+#include "rif/io/stats_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rif::io {
+
+namespace {
+
+std::string seconds_text(double s, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, s);
+  return buffer;
+}
+
+// Sum of the stages of one kind; nullopt when the run had none (a time of 0 would claim the
+// stage ran and took no time).
+std::optional<double> kind_seconds(const std::vector<pipeline::StageTiming>& timings, std::string_view kind) {
+  std::optional<double> sum;
+  for (const pipeline::StageTiming& t : timings) {
+    if (t.type.size() > kind.size() && t.type.compare(0, kind.size(), kind) == 0 && t.type[kind.size()] == '.')
+      sum = sum.value_or(0.0) + t.seconds;
+  }
+  return sum;
+}
+
+}  // namespace
+
+const std::vector<PaperExperiment>& paper_table1() {
+  // Table 1 of the paper, row by row. The #C cells of STEP LADDER - CHAIR and SHOE RACK -
+  // LAUNDRY BOX are misprinted in the table; 9 and 10 are the counts the text and figures give.
+  static const std::vector<PaperExperiment> table = {
+      {"ladder_stool_hand_truck", "1, 4", {{"ladder", 9, 14, 2}, {"stool", 11, 16, 3}, {"hand_truck", 10, 14, 2}}, 11, 50,
+       24.8, 35.6},
+      {"step_ladder_chair", "3, 4, 6, 8, 9", {{"step_ladder", 9, 14, 2}, {"chair", 8, 17, 2}}, 9, 46, 0.4, 0.7},
+      {"bookshelves",
+       "11, 17",
+       {{"bookshelf_1", 8, 12, 2}, {"bookshelf_2", 8, 12, 2}, {"bookshelf_3", 8, 12, 2}, {"bookshelf_4", 8, 12, 2}},
+       8,
+       27,
+       2.7,
+       1.1},
+      {"bed_cot_desk", "13a", {{"bed", 8, 13, 1}, {"cot", 5, 8, 1}, {"desk", 6, 8, 1}}, 11, 44, 0.6, 0.5},
+      {"bookshelf_table_chairs",
+       "13b",
+       {{"bookshelf", 15, 22, 1}, {"table", 6, 9, 1}, {"chair_1", 5, 8, 1}, {"chair_2", 5, 8, 1}},
+       16,
+       70,
+       275.0,
+       493.8},
+      {"office_boxes",
+       "16, 18",
+       {{"office_box_1", 9, 19, 1}, {"office_box_2", 10, 21, 1}, {"office_box_3", 10, 20, 1}},
+       11,
+       64,
+       38.0,
+       272.2},
+      {"shoe_rack_laundry_box", "19", {{"shoe_rack", 9, 16, 2}, {"laundry_box", 9, 16, 2}}, 10, 60, 0.5, 2.3},
+  };
+  return table;
+}
+
+const PaperExperiment* find_paper_experiment(std::string_view name, const std::vector<std::string>& designs) {
+  const std::string_view wanted = name == "ladder_stool_truck" ? std::string_view("ladder_stool_hand_truck") : name;
+  for (const PaperExperiment& e : paper_table1())
+    if (e.name == wanted) return &e;
+  if (designs.empty()) return nullptr;
+  // An experiment file renamed by the user still compares when it holds the same designs.
+  std::vector<std::string> have = designs;
+  std::sort(have.begin(), have.end());
+  for (const PaperExperiment& e : paper_table1()) {
+    std::vector<std::string> theirs;
+    for (const PaperDesignRow& r : e.designs) theirs.push_back(r.design);
+    std::sort(theirs.begin(), theirs.end());
+    if (theirs == have) return &e;
+  }
+  return nullptr;
+}
+
+std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::StageTiming>& timings,
+                           const std::string& experiment_name) {
+  std::vector<std::string> names;
+  for (const DesignPlan& d : plan.designs) names.push_back(d.design);
+  const PaperExperiment* paper = find_paper_experiment(experiment_name, names);
+
+  std::string out = "# Statistics: " + experiment_name + "\n\n";
+  if (paper) {
+    out += "Beside the paper's Table 1 (" + paper->name + ", Fig. " + paper->figures +
+           "). #P parts, #J joints, #K keys per design; #C common parts, #H half joints, T-co-D and T-co-C the "
+           "seconds of co-decomposition and co-construction (the paper's on a 3.4 GHz desktop).\n\n";
+    out += "| design | #P | #J | #K | paper #P | paper #J | paper #K |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  } else {
+    out += "#P parts, #J joints, #K keys per design; #C common parts, #H half joints, T-co-D and T-co-C the seconds "
+           "of co-decomposition and co-construction. (Not an experiment of the paper's Table 1.)\n\n";
+    out += "| design | #P | #J | #K |\n|---|---:|---:|---:|\n";
+  }
+  for (const DesignPlan& d : plan.designs) {
+    out += "| " + d.design + " | " + std::to_string(d.assembly.parts.size()) + " | " + std::to_string(d.joints.size()) +
+           " | " + std::to_string(d.keys.size()) + " |";
+    if (paper) {
+      const auto row = std::find_if(paper->designs.begin(), paper->designs.end(),
+                                    [&](const PaperDesignRow& r) { return r.design == d.design; });
+      if (row != paper->designs.end()) {
+        out += " " + std::to_string(row->parts) + " | " + std::to_string(row->joints) + " | " +
+               std::to_string(row->keys) + " |";
+      } else {
+        out += " - | - | - |";
+      }
+    }
+    out += "\n";
+  }
+
+  const std::optional<double> t_d = kind_seconds(timings, "decomposers");
+  const std::optional<double> t_c = kind_seconds(timings, "interlocking");
+  const auto ours_time = [](const std::optional<double>& t) { return t ? seconds_text(*t, 3) : std::string("-"); };
+  out += paper ? "\n| | ours | paper |\n|---|---:|---:|\n" : "\n| | ours |\n|---|---:|\n";
+  const auto line = [&](const std::string& what, const std::string& ours, const std::string& theirs) {
+    out += "| " + what + " | " + ours + " |" + (paper ? " " + theirs + " |" : "") + "\n";
+  };
+  line("#C (common parts)", std::to_string(plan.decomposition.parts.size()),
+       paper ? std::to_string(paper->common_parts) : "");
+  line("#H (half joints)", std::to_string(plan.half_joints.size()), paper ? std::to_string(paper->half_joints) : "");
+  line("T-co-D (s)", ours_time(t_d), paper ? seconds_text(paper->decomposition_seconds, 1) : "");
+  line("T-co-C (s)", ours_time(t_c), paper ? seconds_text(paper->construction_seconds, 1) : "");
+  return out;
+}
+
+}  // namespace rif::io

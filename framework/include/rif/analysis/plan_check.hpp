@@ -11,7 +11,8 @@
 ///  1. joint compatibility: Eq. 3 (T_{k,b} d_{b,y} = -T_{k,a} d_{a,x}) and the joint geometry
 ///     (the world direction is one the connection allows) on every connection;
 ///  2. assemblability: straight-line removal to infinity, swept paths included, takes every part
-///     away (the furniture planner of rif/analysis/disassembly.hpp, on bit rows);
+///     away, a group that slides out whole coming apart in turn (the furniture planner of
+///     rif/analysis/disassembly.hpp, on bit rows);
 ///  3. interlocking: the keys (parts that can move alone) number 1 to max_keys and the design is
 ///     interlocking with them (DESIGN.md section 4);
 ///  4. functional stability: no joint leaves a part free along a direction its rules forbid,

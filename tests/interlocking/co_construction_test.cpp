@@ -9,7 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
+#include "rif/analysis/assembly_analysis.hpp"
+#include "rif/analysis/interlocking.hpp"
 #include "rif/analysis/plan_check.hpp"
+#include "rif/config/constraints.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/pipeline/stage.hpp"
@@ -98,6 +103,29 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
     // The analyzer, from the half joints' directions: Eq. 3 at every joint, the catalog's
     // geometry, 1 to 3 keys, interlocking, straight-line disassembly.
     for (const std::string& p : judge_joint_plan(plan, 3)) ADD_FAILURE() << name << ": " << p;
+    // Functional stability, from the config's rules: no joint leaves a part free along a
+    // forbidden direction, and (keys_stay_put) no key can move alone along -z.
+    config::Diagnostics diags;
+    const config::FunctionalStability fs = config::load_functional_stability(r.config, diags);
+    ASSERT_TRUE(diags.empty()) << name;
+    std::size_t rules_hit = 0;
+    for (std::size_t di = 0; di < plan.designs.size(); ++di) {
+      const DesignPlan& d = plan.designs[di];
+      const DecomposedDesign& dd = plan.decomposition.designs[di];
+      for (const PlannedJoint& j : d.joints) {
+        const auto fa = config::forbidden_directions(fs, d.design, dd.cages[j.cage_a.value].box, false);
+        const auto fb = config::forbidden_directions(fs, d.design, dd.cages[j.cage_b.value].box, false);
+        rules_hit += !fa.empty() + !fb.empty();
+        EXPECT_EQ(std::count(fa.begin(), fa.end(), j.free_of_a), 0) << name << " " << d.design;
+        EXPECT_EQ(std::count(fb.begin(), fb.end(), opposite(j.free_of_a)), 0) << name << " " << d.design;
+      }
+      if (fs.keys_stay_put) {
+        const InterlockingReport report = analyze_interlocking(blocking_graphs(d.assembly));
+        for (const PartSet& group : report.movable[index(Direction::NegZ)])
+          EXPECT_GT(group.count(), 1u) << name << " " << d.design << ": a key can fall out along -z";
+      }
+    }
+    if (name == "ladder_stool_hand_truck") EXPECT_GT(rules_hit, 0u) << "the rules of the config reach no part";
     std::string line;
     for (const DesignPlan& d : plan.designs) {
       EXPECT_GE(d.keys.size(), 1u) << name << " " << d.design;

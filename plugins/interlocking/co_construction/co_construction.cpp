@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "rif/analysis/plan_search.hpp"
@@ -388,24 +389,30 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     for (std::size_t di = 0; di < p->decomposition.designs.size(); ++di)
       for (std::size_t c = 0; c < p->decomposition.designs[di].cages.size(); ++c)
         where.insert({static_cast<std::uint32_t>(di), static_cast<std::uint32_t>(c)});
-  std::shared_ptr<const PlanningProblem> best;
-  auto better = [](const PlanningProblem& x, const PlanningProblem& y) {
-    if (x.model.search.infeasible_subgraphs != y.model.search.infeasible_subgraphs)
-      return x.model.search.infeasible_subgraphs < y.model.search.infeasible_subgraphs;
-    if (x.model.search.log10_space != y.model.search.log10_space)
-      return x.model.search.log10_space > y.model.search.log10_space + 1e-9;
-    return x.model.half_joints.size() < y.model.half_joints.size();
+  // Candidates are scored on their half-joint model alone; only the winner gets a checker.
+  struct Scored {
+    Decomposition d;
+    SearchSpace search;
+    std::size_t half_joints = 0;
   };
+  auto better = [](const SearchSpace& x, std::size_t hx, const SearchSpace& y, std::size_t hy) {
+    if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
+    if (x.log10_space != y.log10_space) return x.log10_space > y.log10_space + 1e-9;
+    return hx < hy;
+  };
+  std::optional<Scored> best;
   for (const auto& [design, cage] : where) {
     const PartId part = p->decomposition.designs[design].cages[cage].part;
     for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
-      auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
-      if (!best || better(*q, *best)) best = q;
+      Decomposition q = flip_instance(p->decomposition, design, cage, sym);
+      const JointGraphModel m = build_joint_graph(q, p->catalog);
+      if (!best || better(m.search, m.half_joints.size(), best->search, best->half_joints))
+        best = Scored{std::move(q), m.search, m.half_joints.size()};
     }
   }
   // A break that buys nothing is not worth making.
-  if (best && !better(*best, *p)) return nullptr;
-  return best;
+  if (!best || !better(best->search, best->half_joints, p->model.search, p->model.half_joints.size())) return nullptr;
+  return stage.make_problem(best->d, rank);
 }
 
 }  // namespace
@@ -536,7 +543,17 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
       CoConstruction::Options complete = options_;
       complete.strict_lig = false;
       TreePlanner planner(solved, tighter, complete, key_deadline);
-      const Attempt r = planner.run();
+      Attempt r = planner.run();
+      if (r.status == PlanSearchStatus::Budget && Clock::now() < key_deadline) {
+        // As for the first plan: past the tree order's budget, the decisive order, exhaustively,
+        // with the time left (a proof when it ends).
+        PlanSearchOptions so;
+        so.seconds = std::max(0.001, std::chrono::duration<double>(key_deadline - Clock::now()).count());
+        const PlanSearchResult e = exhaustive_plan_search(solved.model, tighter, so);
+        r.candidates += e.nodes;
+        r.status = e.status;
+        r.codes = e.codes;
+      }
       out.stats.candidates += r.candidates;
       if (r.status == PlanSearchStatus::Found) {
         out.codes = r.codes;

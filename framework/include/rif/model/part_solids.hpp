@@ -104,7 +104,7 @@ struct DesignUndesirable {
 struct UndesirableReport {
   /// Per design, in plan order.
   std::vector<DesignUndesirable> designs;
-  /// Sum over the designs of the field.
+  /// Sum over the designs of DesignUndesirable::unused_outer.
   std::size_t total_unused_outer() const;
   /// Sum over the designs.
   std::size_t total_ground_tenons() const;
@@ -126,7 +126,8 @@ struct PartSolids {
   std::vector<PartSolid> parts;
   /// The clearance per side used for pockets, in units.
   Length clearance = 0;
-  /// Mortise/tenon roles swapped so that no tenon stands out of a face that must stay flat.
+  /// Joints (one connection of one design each) whose roles were swapped so that no tenon
+  /// stands out of a face that must stay flat (rif::build_part_solids).
   std::size_t swaps = 0;
   /// Problems found and kept (e.g. a tenon on a ground face that could not be swapped), one
   /// sentence each.

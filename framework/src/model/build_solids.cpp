@@ -1,0 +1,524 @@
+#include "rif/model/build_solids.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "rif/geometry/solid_mesh.hpp"
+#include "rif/model/joint_type.hpp"
+
+namespace rif {
+
+namespace {
+
+// Where a face of a placed part lies relative to its design: inside (0), on the bounding box
+// (1) or on the floor (2). Ordered by how much a tenon standing out of it matters.
+enum Level : int { kInner = 0, kOuter = 1, kFloor = 2 };
+
+int level_of(const Box& bbox, const DecomposedCage& c, Direction local_face) {
+  const Direction w = c.pose.rotation.apply(local_face);
+  const int ax = axis(w);
+  const Length at = sign(w) > 0 ? c.box.max[ax] : c.box.min[ax];
+  const Length bound = sign(w) > 0 ? bbox.max[ax] : bbox.min[ax];
+  if (at != bound) return kInner;
+  return w == Direction::NegZ ? kFloor : kOuter;
+}
+
+bool contains(const Box& outer, const Box& inner) {
+  for (int ax = 0; ax < 3; ++ax)
+    if (inner.min[ax] < outer.min[ax] || inner.max[ax] > outer.max[ax]) return false;
+  return true;
+}
+
+double area_mm2(const Box& flat, Direction face) {
+  const int n = axis(face);
+  double a = 1;
+  for (int ax = 0; ax < 3; ++ax)
+    if (ax != n) a *= double(flat.max[ax] - flat.min[ax]) / double(kUnitsPerMm);
+  return a;
+}
+
+std::string mm3(Int128 v) {
+  const double mm = double(v) / (double(kUnitsPerMm) * double(kUnitsPerMm) * double(kUnitsPerMm));
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", mm);
+  return buf;
+}
+
+// What the plan says about where half joints are, once for every use below.
+struct PlanFacts {
+  // Per design: the bounding box of its cages.
+  std::vector<Box> bbox;
+  // [design][cage]: the half joints that cage uses in that design.
+  std::vector<std::vector<std::vector<HalfJointId>>> used;
+  // Per part: its half joints.
+  std::vector<std::vector<HalfJointId>> halves_of;
+  // Per half joint: the worst level of its face over the instances that do not use it.
+  std::vector<int> exposure;
+};
+
+bool uses(const std::vector<HalfJointId>& list, HalfJointId h) { return std::find(list.begin(), list.end(), h) != list.end(); }
+
+PlanFacts facts_of(const JointPlan& plan) {
+  const Decomposition& d = plan.decomposition;
+  PlanFacts f;
+  f.halves_of.resize(d.parts.size());
+  for (const PlannedHalfJoint& h : plan.half_joints)
+    if (h.part.value < f.halves_of.size()) f.halves_of[h.part.value].push_back(h.id);
+  f.exposure.assign(plan.half_joints.size(), kInner);
+  f.bbox.resize(d.designs.size());
+  f.used.resize(d.designs.size());
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    if (!dd.cages.empty()) {
+      Box b = dd.cages.front().box;
+      for (const DecomposedCage& c : dd.cages) b = b.united(c.box);
+      f.bbox[di] = b;
+    }
+    f.used[di].resize(dd.cages.size());
+    if (di < plan.designs.size()) {
+      for (const PlannedJoint& j : plan.designs[di].joints) {
+        f.used[di].at(j.cage_a.value).push_back(j.half_a);
+        f.used[di].at(j.cage_b.value).push_back(j.half_b);
+      }
+    }
+    for (std::size_t ci = 0; ci < dd.cages.size(); ++ci) {
+      const DecomposedCage& c = dd.cages[ci];
+      if (c.part.value >= f.halves_of.size()) continue;
+      for (const HalfJointId h : f.halves_of[c.part.value]) {
+        if (uses(f.used[di][ci], h)) continue;
+        f.exposure[h.value] = std::max(f.exposure[h.value], level_of(f.bbox[di], c, plan.half_joints[h.value].face));
+      }
+    }
+  }
+  return f;
+}
+
+std::string instance_name(const JointPlan& plan, std::size_t di, std::size_t ci) {
+  if (di < plan.designs.size() && ci < plan.designs[di].assembly.parts.size()) return plan.designs[di].assembly.parts[ci].name;
+  const DecomposedCage& c = plan.decomposition.designs[di].cages[ci];
+  return plan.decomposition.part(c.part).name;
+}
+
+// The report from the facts and which half joints carry added material; `reason` (may be
+// null) explains per half joint why a tenon on an exposed face stayed, for the warnings.
+UndesirableReport report_of(const JointPlan& plan, const PlanFacts& f, const std::vector<char>& has_add,
+                            std::vector<std::string>* warnings, const std::map<std::uint32_t, std::string>* reason) {
+  const Decomposition& d = plan.decomposition;
+  UndesirableReport r;
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    DesignUndesirable u;
+    u.design = dd.design;
+    for (std::size_t ci = 0; ci < dd.cages.size(); ++ci) {
+      const DecomposedCage& c = dd.cages[ci];
+      if (c.part.value >= f.halves_of.size()) continue;
+      for (const HalfJointId h : f.halves_of[c.part.value]) {
+        if (uses(f.used[di][ci], h)) continue;
+        const PlannedHalfJoint& ph = plan.half_joints[h.value];
+        const int level = level_of(f.bbox[di], c, ph.face);
+        if (level == kInner) continue;
+        ++u.unused_outer;
+        u.unused_outer_area_mm2 += area_mm2(ph.location, ph.face);
+        if (level == kFloor) ++u.unused_on_floor;
+        if (!has_add[h.value]) continue;
+        if (level == kFloor) ++u.ground_tenons; else ++u.outer_tenons;
+        if (warnings != nullptr) {
+          std::string why;
+          if (reason != nullptr) {
+            const auto it = reason->find(h.value);
+            if (it != reason->end()) why = " (" + it->second + ")";
+          }
+          const Direction w = c.pose.rotation.apply(ph.face);
+          warnings->push_back("design '" + dd.design + "': " + instance_name(plan, di, ci) + "'s unused half joint " +
+                              ph.label + " has added material standing out of " +
+                              (level == kFloor ? std::string("its face on the floor")
+                                               : "its face on the design's " + std::string(to_string(w)) + " side") +
+                              why);
+        }
+      }
+    }
+    r.designs.push_back(std::move(u));
+  }
+  return r;
+}
+
+// One part's cutters, deduplicated: a merged half joint used alike in several designs gives
+// the same boxes several times, and each repeat would cost a Boolean operation.
+struct CutterSet {
+  std::vector<PartCutter> list;
+  std::set<std::tuple<std::uint32_t, int, Box>> seen;
+  void add(HalfJointId h, CutterOp op, const Box& box, JointRole role) {
+    if (!box.is_proper()) return;
+    if (!seen.insert({h.value, int(op), box}).second) return;
+    list.push_back(PartCutter{h, op, box, role});
+  }
+};
+
+// A box of material added to a half joint (its part's frame) and the role its pocket takes.
+struct AddedBox {
+  Box local;
+  JointRole pocket_role = JointRole::Other;
+  bool operator==(const AddedBox&) const = default;
+};
+
+// Removes boxes that lie inside another of the list (of equal boxes, the first is kept).
+void drop_covered(std::vector<Box>& boxes) {
+  std::vector<Box> kept;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    bool covered = false;
+    for (std::size_t j = 0; j < boxes.size() && !covered; ++j)
+      if (j != i && contains(boxes[j], boxes[i]) && (boxes[j] != boxes[i] || j < i)) covered = true;
+    if (!covered) kept.push_back(boxes[i]);
+  }
+  boxes = std::move(kept);
+}
+
+// One planned joint with its cutters, both ways where the type can exchange its roles.
+struct JointCuts {
+  std::size_t design = 0;
+  const PlannedJoint* joint = nullptr;
+  std::string type;
+  std::vector<Cutter> plain;
+  std::optional<std::vector<Cutter>> swapped;
+  // The plain cutters add material to a half joint whose face is exposed somewhere.
+  bool exposed = false;
+};
+
+// Every part's cutters for one choice of swaps (see the header): added boxes as the types give
+// them, remembered per half joint; the types' removes that receive an added box are left to
+// the pockets made in the second pass, other removes (plain notches) are kept as given.
+std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<JointCuts>& joints,
+                                    const std::vector<char>& swap, Length clearance) {
+  const Decomposition& d = plan.decomposition;
+  std::vector<CutterSet> cutters(d.parts.size());
+  std::vector<std::vector<AddedBox>> added(plan.half_joints.size());  // per half joint, own frame
+  const auto idx = [](JointPart p) { return p == JointPart::A ? 0 : 1; };
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const JointCuts& jc = joints[k];
+    const std::vector<Cutter>& cuts = swap[k] ? *jc.swapped : jc.plain;
+    const DecomposedDesign& dd = d.designs[jc.design];
+    const DecomposedCage* cage[2] = {&dd.cages.at(jc.joint->cage_a.value), &dd.cages.at(jc.joint->cage_b.value)};
+    const HalfJointId half[2] = {jc.joint->half_a, jc.joint->half_b};
+    const Transform inverse[2] = {cage[0]->pose.inverse(), cage[1]->pose.inverse()};
+    for (const Cutter& c : cuts) {
+      const int x = idx(c.part);
+      if (c.op == CutterOp::Add) {
+        const Box local = inverse[x].apply(c.box);
+        cutters[cage[x]->part.value].add(half[x], CutterOp::Add, local, c.role);
+        JointRole pocket_role = JointRole::Other;
+        for (const Cutter& r : cuts)
+          if (r.op == CutterOp::Remove && idx(r.part) != x && contains(r.box, c.box)) pocket_role = r.role;
+        const AddedBox a{local, pocket_role};
+        auto& list = added[half[x].value];
+        if (std::find(list.begin(), list.end(), a) == list.end()) list.push_back(a);
+      } else {
+        bool receives = false;
+        for (const Cutter& a : cuts)
+          if (a.op == CutterOp::Add && idx(a.part) != x && contains(c.box, a.box)) receives = true;
+        if (!receives) cutters[cage[x]->part.value].add(half[x], CutterOp::Remove, inverse[x].apply(c.box), c.role);
+      }
+    }
+  }
+  // The pockets. In every design a half joint carries all the material added to it by any of
+  // its connections (the part is the same board everywhere), so at each connection the partner
+  // gets a pocket for each of those boxes, not only for the ones this connection made: a pocket
+  // receives every tenon it meets. Each pocket runs on, along the way the part leaves the
+  // partner here, to the partner's side: a box added for another design's contact may sit
+  // deeper in this partner than its own joint's, and must still slide out.
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      const DecomposedCage* cage[2] = {&dd.cages.at(j.cage_a.value), &dd.cages.at(j.cage_b.value)};
+      const HalfJointId half[2] = {j.half_a, j.half_b};
+      for (int x = 0; x < 2; ++x) {
+        const int y = 1 - x;
+        const Transform to_y = cage[y]->pose.inverse();
+        const Direction leaving = x == 0 ? j.free_of_a : opposite(j.free_of_a);
+        const Box& host = cage[y]->box;
+        for (const AddedBox& a : added[half[x].value]) {
+          Box swept = cage[x]->pose.apply(a.local);
+          if (!pocket_for(swept, host, 0).is_proper()) continue;  // not in this partner at all
+          const int ax = axis(leaving);
+          if (sign(leaving) > 0) {
+            swept.max[ax] = std::max(swept.max[ax], host.max[ax]);
+          } else {
+            swept.min[ax] = std::min(swept.min[ax], host.min[ax]);
+          }
+          const Box pocket = pocket_for(swept, host, clearance);
+          if (pocket.is_proper())
+            cutters[cage[y]->part.value].add(half[y], CutterOp::Remove, to_y.apply(pocket), a.pocket_role);
+        }
+      }
+    }
+  }
+  return cutters;
+}
+
+// The adds and removes of one part's cutters, without repeats and boxes inside others.
+void split_cutters(const std::vector<PartCutter>& cutters, std::vector<Box>& adds, std::vector<Box>& removes) {
+  for (const PartCutter& c : cutters) (c.op == CutterOp::Add ? adds : removes).push_back(c.box);
+  // Two half joints at one place (two instances of the part in one design) give the same
+  // boxes twice, and a clearance-free pocket may lie inside a larger one; neither changes the
+  // solid, but each would cost the mesh a Boolean operation.
+  drop_covered(adds);
+  drop_covered(removes);
+}
+
+std::vector<BoxSolid> box_solids(const Decomposition& d, const std::vector<CutterSet>& cutters) {
+  std::vector<BoxSolid> out(d.parts.size());
+  for (std::size_t i = 0; i < d.parts.size(); ++i) {
+    std::vector<Box> adds, removes;
+    split_cutters(cutters[i].list, adds, removes);
+    out[i] = make_box_solid(Box{{0, 0, 0}, d.parts[i].size}, adds, removes);
+  }
+  return out;
+}
+
+std::vector<char> carries_added(const JointPlan& plan, const std::vector<CutterSet>& cutters) {
+  std::vector<char> has_add(plan.half_joints.size(), 0);
+  for (const CutterSet& set : cutters)
+    for (const PartCutter& c : set.list)
+      if (c.op == CutterOp::Add && c.half_joint.value < has_add.size()) has_add[c.half_joint.value] = 1;
+  return has_add;
+}
+
+// Counts, per design, the pairs of placed parts whose solids overlap, into `report`; with a
+// sentence each into `warnings` when given.
+void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids, UndesirableReport& report,
+                     std::vector<std::string>* warnings) {
+  const Decomposition& d = plan.decomposition;
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    std::vector<BoxSolid> placed;
+    placed.reserve(dd.cages.size());
+    for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.at(c.part.value), c.pose));
+    for (std::size_t a = 0; a < placed.size(); ++a)
+      for (std::size_t b = a + 1; b < placed.size(); ++b) {
+        const Int128 v = overlap_volume(placed[a], placed[b]);
+        if (v <= 0) continue;
+        ++report.designs[di].collisions;
+        if (warnings != nullptr)
+          warnings->push_back("design '" + dd.design + "': " + instance_name(plan, di, a) + " and " +
+                              instance_name(plan, di, b) + " overlap by " + mm3(v) +
+                              " mm³ (joint material of one runs into the other where it has no pocket)");
+      }
+  }
+}
+
+}  // namespace
+
+PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
+                             const SolidOptions& options) {
+  if (!(options.clearance >= 0) || !std::isfinite(options.clearance))
+    throw std::invalid_argument("build_part_solids: clearance must be a length >= 0 mm");
+  const Decomposition& d = plan.decomposition;
+  PartSolids out;
+  out.clearance = mm_to_units(options.clearance);
+  const PlanFacts facts = facts_of(plan);
+
+  std::map<std::string, const JointType*, std::less<>> types;
+  for (const JointCatalogEntry& e : catalog)
+    if (e.type != nullptr) types.emplace(e.name, e.type);
+
+  // Every joint's cutters, once; and the swapped ones where the plain ones put added material
+  // on a half joint whose face is exposed (on the floor or the outside) in a design that does
+  // not use it.
+  std::vector<JointCuts> joints;
+  std::set<std::uint32_t> untyped;
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      const DecomposedCage& ca = dd.cages.at(j.cage_a.value);
+      const DecomposedCage& cb = dd.cages.at(j.cage_b.value);
+      const PlannedHalfJoint& ha = plan.half_joints.at(j.half_a.value);
+      const PlannedHalfJoint& hb = plan.half_joints.at(j.half_b.value);
+      const std::string where = "design '" + dd.design + "': " + ca.label + " - " + cb.label + " (" + ha.label +
+                                " - " + hb.label + ")";
+      if (ha.type == "joint") {
+        if (untyped.insert(ha.id.value).second)
+          out.warnings.push_back(where + ": no joint type was planned for " + ha.label + "; no joint geometry cut");
+        continue;
+      }
+      const auto it = types.find(ha.type);
+      if (it == types.end())
+        throw std::invalid_argument("build_part_solids: joint type '" + ha.type + "' of " + ha.label +
+                                    " is not in the catalog");
+      const JointType& type = *it->second;
+      const auto ctx = make_joint_context(ca.box, cb.box);
+      if (!ctx) {
+        out.warnings.push_back(where + ": the cages are not in face contact; no joint geometry cut");
+        continue;
+      }
+      JointCuts jc;
+      jc.design = di;
+      jc.joint = &j;
+      jc.type = ha.type;
+      try {
+        jc.plain = type.cutters(*ctx, j.free_of_a);
+      } catch (const std::invalid_argument& e) {
+        out.warnings.push_back(where + ": " + e.what() + "; no joint geometry cut");
+        continue;
+      }
+      for (const Cutter& c : jc.plain)
+        if (c.op == CutterOp::Add && facts.exposure[(c.part == JointPart::A ? j.half_a : j.half_b).value] > kInner)
+          jc.exposed = true;
+      if (jc.exposed && options.swap_ground_tenons) {
+        try {
+          jc.swapped = type.swapped_cutters(*ctx, j.free_of_a);
+        } catch (const std::invalid_argument&) {
+          jc.swapped.reset();
+        }
+      }
+      joints.push_back(std::move(jc));
+    }
+  }
+
+  // Which joints to swap: greedily, each move kept when it lowers the plan's penalty (tenons on
+  // the floor, on the outside, and parts running into each other), judged on the exact box
+  // solids, which are cheap; so a swap that takes a tenon off the floor but drives the
+  // partner's tenon into a neighbour is not made. A half joint is only rid of its tenons when
+  // every joint that adds to it swaps, so the first moves swap those together; then single
+  // joints are toggled.
+  std::vector<char> swap(joints.size(), 0);
+  const auto penalty = [&](const std::vector<char>& choice) {
+    const std::vector<CutterSet> cutters = part_cutters(plan, joints, choice, out.clearance);
+    const std::vector<BoxSolid> solids = box_solids(d, cutters);
+    UndesirableReport r = report_of(plan, facts, carries_added(plan, cutters), nullptr, nullptr);
+    if (options.check_collisions) find_collisions(plan, solids, r, nullptr);
+    return r.penalty();
+  };
+  if (options.swap_ground_tenons) {
+    std::vector<std::vector<std::size_t>> moves;
+    for (const PlannedHalfJoint& h : plan.half_joints) {
+      if (facts.exposure[h.id.value] == kInner) continue;
+      std::vector<std::size_t> group;
+      for (std::size_t k = 0; k < joints.size(); ++k) {
+        if (!joints[k].swapped) continue;
+        for (const Cutter& c : joints[k].plain)
+          if (c.op == CutterOp::Add && (c.part == JointPart::A ? joints[k].joint->half_a : joints[k].joint->half_b) == h.id) {
+            group.push_back(k);
+            break;
+          }
+      }
+      if (group.size() > 1 && std::find(moves.begin(), moves.end(), group) == moves.end()) moves.push_back(group);
+    }
+    for (std::size_t k = 0; k < joints.size(); ++k)
+      if (joints[k].swapped) moves.push_back({k});
+    double best = penalty(swap);
+    for (int round = 0; round < 3; ++round) {
+      bool changed = false;
+      for (const std::vector<std::size_t>& move : moves) {
+        // A group swaps all its joints (nothing to do when they all are); a single one toggles.
+        std::vector<char> next = swap;
+        if (move.size() == 1) {
+          next[move[0]] ^= 1;
+        } else {
+          for (const std::size_t k : move) next[k] = 1;
+          if (next == swap) continue;
+        }
+        const double p = penalty(next);
+        if (p < best - 1e-9) {
+          best = p;
+          swap = std::move(next);
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+  }
+  for (const char s : swap) out.swaps += s ? 1u : 0u;
+
+  // Why an exposed tenon stayed, for the warnings.
+  std::map<std::uint32_t, std::string> reason;
+  for (std::size_t k = 0; k < joints.size(); ++k) {
+    const JointCuts& jc = joints[k];
+    if (!jc.exposed || swap[k]) continue;
+    const DecomposedDesign& dd = d.designs[jc.design];
+    const std::string at = dd.cages[jc.joint->cage_a.value].label + " - " + dd.cages[jc.joint->cage_b.value].label;
+    std::string why;
+    if (!options.swap_ground_tenons) {
+      why = "swap_ground_tenons is off";
+    } else if (!jc.swapped) {
+      why = jc.type + " cannot swap its roles at " + at;
+    } else {
+      why = "swapping at " + at + " would not help: it moves the problem onto the partner or into a neighbour";
+    }
+    for (const Cutter& c : jc.plain)
+      if (c.op == CutterOp::Add) {
+        const HalfJointId h = c.part == JointPart::A ? jc.joint->half_a : jc.joint->half_b;
+        if (facts.exposure[h.value] > kInner) reason.emplace(h.value, why);
+      }
+  }
+
+  // The solids, one part at a time (independent, so in parallel when asked).
+  const std::vector<CutterSet> cutters = part_cutters(plan, joints, swap, out.clearance);
+  out.parts.resize(d.parts.size());
+  std::vector<SolidMeshReport> mesh_reports(d.parts.size());
+  const auto make = [&](std::size_t i) {
+    const DecompositionPart& p = d.parts[i];
+    PartSolid& s = out.parts[i];
+    s.part = p.id;
+    s.name = p.name;
+    s.size = p.size;
+    s.cutters = cutters[i].list;
+    std::vector<Box> adds, removes;
+    split_cutters(s.cutters, adds, removes);
+    const Box base{{0, 0, 0}, p.size};
+    s.solid = make_box_solid(base, adds, removes);
+    if (options.meshes) s.mesh = box_with_cutters(base, adds, removes, &mesh_reports[i]);
+  };
+  if (options.threads > 1 && d.parts.size() > 1) {
+    tbb::task_arena arena(options.threads);
+    arena.execute([&] { tbb::parallel_for(std::size_t{0}, d.parts.size(), make); });
+  } else {
+    for (std::size_t i = 0; i < d.parts.size(); ++i) make(i);
+  }
+  if (options.meshes) {
+    for (std::size_t i = 0; i < out.parts.size(); ++i) {
+      if (mesh_reports[i].nef_fallback)
+        out.warnings.push_back(out.parts[i].name + ": corefinement refused its cutters; the mesh was made with Nef "
+                               "polyhedra");
+      if (!is_closed_manifold(out.parts[i].mesh))
+        out.warnings.push_back(out.parts[i].name + ": its mesh is not a closed manifold (pieces of it touch along an "
+                               "edge or at a corner)");
+    }
+  }
+
+  out.undesirable = report_of(plan, facts, carries_added(plan, cutters), &out.warnings, &reason);
+  if (options.check_collisions) {
+    std::vector<BoxSolid> solids;
+    solids.reserve(out.parts.size());
+    for (const PartSolid& p : out.parts) solids.push_back(p.solid);
+    find_collisions(plan, solids, out.undesirable, &out.warnings);
+  }
+  return out;
+}
+
+UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
+                                    const SolidOptions& options) {
+  SolidOptions o = options;
+  o.meshes = false;
+  return build_part_solids(plan, catalog, o).undesirable;
+}
+
+UndesirableReport score_undesirable(const JointPlan& plan) {
+  const PlanFacts facts = facts_of(plan);
+  std::vector<char> has_add(plan.half_joints.size(), 0);
+  for (const PlannedHalfJoint& h : plan.half_joints)
+    has_add[h.id.value] = h.role == JointRole::Tenon || h.role == JointRole::Tail || h.role == JointRole::Lap;
+  return report_of(plan, facts, has_add, nullptr, nullptr);
+}
+
+}  // namespace rif

@@ -154,6 +154,30 @@ TEST(CoConstruction, SameSeedSamePlanWhateverTheThreads) {
   EXPECT_EQ(plans[0], plans[1]);
 }
 
+TEST(CoConstruction, BadOptionsAreLocatedErrors) {
+  const std::string cfg = test::source_path("configs/step_ladder_chair.yaml");
+  const auto message = [&](const std::string& set) {
+    try {
+      pipeline::prepare(cfg, {set}, test::shared_registry());
+    } catch (const config::ConfigError& e) {
+      std::string all;
+      for (const auto& d : e.diagnostics()) all += d.format() + "\n";
+      return all;
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("pipeline.plan.options.joints=[joints.mortise_tenon,joints.foo]")
+                .find("step_ladder_chair.yaml:12:5: pipeline[2] (interlocking.co_construction): options.joints[1]: "
+                      "unknown plugin 'joints.foo'"),
+            std::string::npos);
+  EXPECT_NE(message("pipeline.plan.options.joints=[joints.halved,joints.halved]").find("listed twice"), std::string::npos);
+  EXPECT_NE(message("pipeline.plan.options.joints=[cage_fitters.voxel]").find("is not a joints.* plugin"),
+            std::string::npos);
+  EXPECT_NE(message("pipeline.plan.options.dependency=maybe").find("must be one of: prefer, require, off"),
+            std::string::npos);
+  EXPECT_NE(message("pipeline.plan.options.max_keys=0").find("max_keys"), std::string::npos);
+}
+
 TEST(InterlockingConformance, EveryStrategyPublishesOnlyPlansTheAnalyzerAccepts) {
   std::vector<std::string> strategies;
   for (const PluginInfo* info : test::shared_registry().list())

@@ -95,7 +95,7 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
     pipeline::RunOptions options;
     options.output_dir = test::scratch_dir("co-construction-" + name);
     const pipeline::ExperimentRun r = pipeline::run_experiment(test::source_path("configs/" + name + ".yaml"),
-                                                               {"pipeline.plan.options.key_search_seconds=0.5"},
+                                                               {"pipeline.plan.options.key_search_nodes=100000"},
                                                                test::shared_registry(), options, "plan");
     const JointPlan& plan = r.context->get<JointPlan>();
     // One free direction per half joint, shared by every design that uses it.

@@ -329,7 +329,12 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
     s.field("try_alternatives", &Options::try_alternatives,
             "try the co-decomposition's other results when the best cannot be planned");
     s.field("minimize_keys", &Options::minimize_keys, "search for plans with fewer keys after the first");
-    s.field("key_search_seconds", &Options::key_search_seconds, "budget of each fewer-keys search, seconds").ge(0);
+    s.field("key_search_nodes", &Options::key_search_nodes,
+            "search nodes of each fewer-keys search (a count, so the result does not depend on speed)")
+        .ge(1);
+    s.field("key_search_seconds", &Options::key_search_seconds,
+            "safety cap of each fewer-keys search, seconds (a run that hits it depends on speed)")
+        .ge(0);
     return s;
   }();
   return schema;
@@ -549,6 +554,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
         // with the time left (a proof when it ends).
         PlanSearchOptions so;
         so.seconds = std::max(0.001, std::chrono::duration<double>(key_deadline - Clock::now()).count());
+        so.max_nodes = options_.key_search_nodes;
         const PlanSearchResult e = exhaustive_plan_search(solved.model, tighter, so);
         r.candidates += e.nodes;
         r.status = e.status;
@@ -568,8 +574,8 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
                                     std::to_string(r.candidates) + " candidates)";
       } else {
         out.stats.key_bound_note += "; no plan with at most " + std::to_string(most - 1) +
-                                    " keys per design found within " + std::to_string(options_.key_search_seconds) +
-                                    " s: not proven either way";
+                                    " keys per design found within the search budget (" +
+                                    std::to_string(r.candidates) + " candidates): not proven either way";
       }
       break;
     }

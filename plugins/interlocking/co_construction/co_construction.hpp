@@ -60,7 +60,8 @@ class CoConstruction : public pipeline::InterlockingStage {
     /// Search nodes the decisive order may use after the tree order's budget, before the
     /// planner breaks an association instead (0: no limit, i.e. until a proof or the time).
     std::size_t fallback_nodes = 20000;
-    /// Wall-clock budget of the whole planning, seconds.
+    /// Wall-clock cap of the whole planning, seconds (the candidate and node budgets above end
+    /// the search first in practice; only this cap depends on the machine's speed).
     double time_budget = 60.0;
     /// Break orientation associations when stuck.
     bool break_association = true;
@@ -70,8 +71,12 @@ class CoConstruction : public pipeline::InterlockingStage {
     bool try_alternatives = true;
     /// Search for plans with fewer keys after the first plan.
     bool minimize_keys = true;
-    /// Budget of each fewer-keys search, seconds.
-    double key_search_seconds = 5.0;
+    /// Search nodes of each fewer-keys search. A count rather than a time, so that the same
+    /// seed gives the same plan on any machine.
+    std::size_t key_search_nodes = 300000;
+    /// Safety cap of each fewer-keys search, seconds; a run that reaches it (rather than the
+    /// node count) may differ between machines.
+    double key_search_seconds = 30.0;
   };
 
   /// Makes the stage.

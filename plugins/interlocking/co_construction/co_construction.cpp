@@ -406,8 +406,14 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     return hx < hy;
   };
   std::optional<Scored> best;
+  // Turning the only instance of a part relabels its half joints and changes nothing else:
+  // only parts used more than once have an association to break.
+  std::vector<std::size_t> instances(p->decomposition.parts.size(), 0);
+  for (const DecomposedDesign& dd : p->decomposition.designs)
+    for (const DecomposedCage& c : dd.cages) ++instances[c.part.value];
   for (const auto& [design, cage] : where) {
     const PartId part = p->decomposition.designs[design].cages[cage].part;
+    if (instances[part.value] < 2) continue;
     for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
       Decomposition q = flip_instance(p->decomposition, design, cage, sym);
       const JointGraphModel m = build_joint_graph(q, p->catalog);

@@ -75,13 +75,25 @@ struct Search {
   }
 
   bool feasible() const {
+    if (!options.designs.empty()) {
+      for (const std::size_t di : options.designs)
+        if (!checker.may_complete(di, codes)) return false;
+      return true;
+    }
     for (std::size_t di = 0; di < checker.design_count(); ++di)
       if (!checker.may_complete(di, codes)) return false;
     return true;
   }
 
+  bool valid() const {
+    if (options.designs.empty()) return checker.check(codes) == PlanVerdict::Valid;
+    for (const std::size_t di : options.designs)
+      if (checker.check_design(di, codes).verdict != PlanVerdict::Valid) return false;
+    return true;
+  }
+
   bool dfs(std::size_t depth) {
-    if (depth == order.size()) return checker.check(codes) == PlanVerdict::Valid;
+    if (depth == order.size()) return valid();
     const JointSubgraph& sub = model.subgraphs[order[depth]];
     for (const auto& solution : sub.solutions) {
       if (over_budget()) {

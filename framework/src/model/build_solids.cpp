@@ -35,6 +35,16 @@ int level_of(const Box& bbox, const DecomposedCage& c, Direction local_face) {
   return w == Direction::NegZ ? kFloor : kOuter;
 }
 
+// The common part of two boxes (improper when they share no volume).
+Box intersection(const Box& a, const Box& b) {
+  Box r;
+  for (int ax = 0; ax < 3; ++ax) {
+    r.min[ax] = std::max(a.min[ax], b.min[ax]);
+    r.max[ax] = std::min(a.max[ax], b.max[ax]);
+  }
+  return r;
+}
+
 bool contains(const Box& outer, const Box& inner) {
   for (int ax = 0; ax < 3; ++ax)
     if (inner.min[ax] < outer.min[ax] || inner.max[ax] > outer.max[ax]) return false;
@@ -196,6 +206,27 @@ struct JointCuts {
   bool exposed = false;
 };
 
+// Per half joint, the intersection of the boxes of all the partners it meets in any design,
+// in its part's frame (see part_cutters); none for a half joint no design uses, and an
+// improper box where the partners share no volume.
+std::vector<std::optional<Box>> add_room(const JointPlan& plan) {
+  const Decomposition& d = plan.decomposition;
+  std::vector<std::optional<Box>> room(plan.half_joints.size());
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      const DecomposedCage* cage[2] = {&dd.cages.at(j.cage_a.value), &dd.cages.at(j.cage_b.value)};
+      const HalfJointId half[2] = {j.half_a, j.half_b};
+      for (int x = 0; x < 2; ++x) {
+        const Box partner = cage[x]->pose.inverse().apply(cage[1 - x]->box);
+        std::optional<Box>& r = room.at(half[x].value);
+        r = r ? intersection(*r, partner) : partner;
+      }
+    }
+  }
+  return room;
+}
+
 // Every part's cutters for one choice of swaps (see the header): added boxes as the types give
 // them, remembered per half joint; the types' removes that receive an added box are left to
 // the pockets made in the second pass, other removes (plain notches) are kept as given.
@@ -205,6 +236,17 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
   std::vector<CutterSet> cutters(d.parts.size());
   std::vector<std::vector<AddedBox>> added(plan.half_joints.size());  // per half joint, own frame
   const auto idx = [](JointPart p) { return p == JointPart::A ? 0 : 1; };
+  // Where a half joint's added material may go, in its part's frame: into the box of every
+  // partner it meets in any design at once (the same tenon enters one partner here and another
+  // there), or into the part's own box. Material outside that would stand out of a partner into
+  // a third part's way, which the plan (made for boxes) does not know of.
+  const std::vector<std::optional<Box>> room = add_room(plan);
+  // Per part, its half joints: at a connection the partner receives the material added to any
+  // of them that reaches into it (also a half joint this design does not use, whose tenon from
+  // another design stands out of the same face).
+  std::vector<std::vector<HalfJointId>> halves_of(d.parts.size());
+  for (const PlannedHalfJoint& h : plan.half_joints)
+    if (h.part.value < halves_of.size()) halves_of[h.part.value].push_back(h.id);
   for (std::size_t k = 0; k < joints.size(); ++k) {
     const JointCuts& jc = joints[k];
     const std::vector<Cutter>& cuts = swap[k] ? *jc.swapped : jc.plain;
@@ -215,14 +257,26 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
     for (const Cutter& c : cuts) {
       const int x = idx(c.part);
       if (c.op == CutterOp::Add) {
-        const Box local = inverse[x].apply(c.box);
-        cutters[cage[x]->part.value].add(half[x], CutterOp::Add, local, c.role);
         JointRole pocket_role = JointRole::Other;
         for (const Cutter& r : cuts)
           if (r.op == CutterOp::Remove && idx(r.part) != x && contains(r.box, c.box)) pocket_role = r.role;
-        const AddedBox a{local, pocket_role};
-        auto& list = added[half[x].value];
-        if (std::find(list.begin(), list.end(), a) == list.end()) list.push_back(a);
+        const Box local = inverse[x].apply(c.box);
+        const Box own{{0, 0, 0}, d.part(cage[x]->part).size};
+        std::vector<Box> pieces;
+        if (const auto& r = room[half[x].value]) {
+          const Box in_partners = intersection(local, *r);
+          if (in_partners.is_proper()) pieces.push_back(in_partners);
+          const Box in_own = intersection(local, own);
+          if (in_own.is_proper() && !contains(in_partners, in_own)) pieces.push_back(in_own);
+        } else {
+          pieces.push_back(local);
+        }
+        for (const Box& piece : pieces) {
+          cutters[cage[x]->part.value].add(half[x], CutterOp::Add, piece, c.role);
+          const AddedBox a{piece, pocket_role};
+          auto& list = added[half[x].value];
+          if (std::find(list.begin(), list.end(), a) == list.end()) list.push_back(a);
+        }
       } else {
         bool receives = false;
         for (const Cutter& a : cuts)
@@ -247,7 +301,11 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         const Transform to_y = cage[y]->pose.inverse();
         const Direction leaving = x == 0 ? j.free_of_a : opposite(j.free_of_a);
         const Box& host = cage[y]->box;
-        for (const AddedBox& a : added[half[x].value]) {
+        std::vector<const AddedBox*> entering;
+        for (const HalfJointId hx : halves_of[cage[x]->part.value])
+          for (const AddedBox& a : added[hx.value]) entering.push_back(&a);
+        for (const AddedBox* ap : entering) {
+          const AddedBox& a = *ap;
           Box swept = cage[x]->pose.apply(a.local);
           if (!pocket_for(swept, host, 0).is_proper()) continue;  // not in this partner at all
           const int ax = axis(leaving);
@@ -261,6 +319,71 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
             cutters[cage[y]->part.value].add(half[y], CutterOp::Remove, to_y.apply(pocket), a.pocket_role);
         }
       }
+    }
+  }
+  // The ways out. The plan checks each step of a design's disassembly on the boxes; joint
+  // material added to a part reaches outside its box, so a step can meet some that the plan
+  // does not see: a tenon of a part that stays, standing in the box of a partner that leaves,
+  // lies in the path of another part of the leaving group behind that partner; and a tenon of a
+  // leaving part, pulled out of its partner, may run on into a third part. Both get a channel:
+  // the tenon swept along the move (relative to the part it would meet), grown by the
+  // clearance, within that part's box. For the joint's own partner this is the pocket above.
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const std::size_t n = dd.cages.size();
+    // Per cage, its added boxes in the world.
+    std::vector<std::vector<std::pair<Box, JointRole>>> world(n);
+    for (std::size_t ci = 0; ci < n; ++ci) {
+      const DecomposedCage& c = dd.cages[ci];
+      if (c.part.value >= halves_of.size()) continue;
+      for (const HalfJointId h : halves_of[c.part.value])
+        for (const AddedBox& a : added[h.value]) world[ci].push_back({c.pose.apply(a.local), a.pocket_role});
+    }
+    Box all = n ? dd.cages.front().box : Box{};
+    for (const DecomposedCage& c : dd.cages) all = all.united(c.box);
+    for (const auto& list : world)
+      for (const auto& [b, role] : list) all = all.united(b);
+    // Sweeps `b` along `dir` out past everything in the design.
+    const auto sweep = [&](Box b, Direction dir) {
+      const int ax = axis(dir);
+      if (sign(dir) > 0) b.max[ax] = std::max(b.max[ax], all.max[ax] + 1); else b.min[ax] = std::min(b.min[ax], all.min[ax] - 1);
+      return b;
+    };
+    const auto channel = [&](const Box& path, std::size_t into, JointRole role) {
+      const Box& host = dd.cages[into].box;
+      if (!intersection(path, host).is_proper()) return;
+      const Box pocket = pocket_for(path, host, clearance);
+      if (!pocket.is_proper()) return;
+      const HalfJointId any = halves_of[dd.cages[into].part.value].empty() ? HalfJointId{} : halves_of[dd.cages[into].part.value].front();
+      cutters[dd.cages[into].part.value].add(any, CutterOp::Remove, dd.cages[into].pose.inverse().apply(pocket), role);
+    };
+    std::vector<int> cluster(n, 0);
+    int clusters = 1;
+    for (const DisassemblyMove& m : plan.designs[di].disassembly.moves) {
+      if (m.parts.empty() || m.distance) continue;
+      bool valid = true;
+      for (const std::size_t i : m.parts) valid = valid && i < n;
+      if (!valid) continue;
+      const int cl = cluster[m.parts[0]];
+      std::vector<char> moving(n, 0);
+      for (const std::size_t i : m.parts) moving[i] = 1;
+      for (std::size_t s = 0; s < n; ++s) {
+        if (moving[s] || cluster[s] != cl) continue;
+        for (const std::size_t g : m.parts) {
+          // A staying tenon, met by a leaving part: relative to it, the tenon moves the other way.
+          for (const auto& [b, role] : world[s]) {
+            // Only a tenon that stands in the box of a leaving part: one standing out into the
+            // open (a half joint this design does not use) is not the plan's to clear.
+            bool in_leaving = false;
+            for (const std::size_t k : m.parts) in_leaving = in_leaving || intersection(b, dd.cages[k].box).is_proper();
+            if (in_leaving) channel(sweep(b, opposite(m.direction)), g, role);
+          }
+          // A leaving tenon, running into a part that stays.
+          for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
+        }
+      }
+      for (const std::size_t i : m.parts) cluster[i] = clusters;
+      ++clusters;
     }
   }
   return cutters;

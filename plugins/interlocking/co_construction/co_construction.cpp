@@ -527,6 +527,20 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
 
   if (out.codes.empty()) {
     out.failure = failures.empty() ? "time budget spent before any search" : failures;
+    // Say which designs block the plan on their own (on the best decomposition, its poses).
+    std::string alone;
+    for (std::size_t di = 0; di < problem->decomposition.designs.size(); ++di) {
+      PlanSearchOptions so;
+      so.max_nodes = options_.key_search_nodes;
+      so.seconds = options_.key_search_seconds;
+      so.designs = {di};
+      const PlanSearchResult r = exhaustive_plan_search(problem->model, *problem->checker, so);
+      if (r.status == PlanSearchStatus::Exhausted)
+        alone += (alone.empty() ? "" : ", ") + problem->decomposition.designs[di].design;
+    }
+    if (!alone.empty())
+      out.failure += "; on its own, with the best decomposition's poses, no plan exists for: " + alone +
+                     " (proven; see the experiment's constraints and max_keys)";
     if (!any_budget && !options_.strict_lig)
       out.failure += "; every decomposition tried is proven impossible with at most " +
                      std::to_string(problem->max_keys) + " keys per design under the association breaks tried";

@@ -23,6 +23,10 @@ struct PlanSearchOptions {
   double seconds = 10.0;
   /// Most search nodes (assignments tried; 0: none).
   std::size_t max_nodes = 0;
+  /// The designs judged (indices); empty: all. With one design, an exhausted search proves
+  /// that design impossible on its own, whatever the others (used to say which design blocks
+  /// a plan).
+  std::vector<std::size_t> designs;
 };
 
 /// How a search ended.

@@ -26,6 +26,15 @@
 /// overlapping; with clearance c every pocket wall stands c away from the added box, except
 /// on the contact plane, where the pocket opens.
 ///
+/// Added boxes are first clipped, in the part's frame, to the intersection of the boxes of all
+/// the partners their half joint meets in any design (an add left empty is dropped), so that no
+/// tenon stands out of one partner into a third part. At every connection the partner gets a
+/// pocket for the added material of every half joint of the part that reaches into it (also of
+/// half joints that design does not use). Finally each step of a design's disassembly gets
+/// channels: a staying part's tenon standing in a leaving part's box is swept along the move
+/// through the other leaving parts behind it, and a leaving tenon through the staying parts it
+/// would run into.
+///
 /// ## Ground and flat faces (section 7)
 /// A half joint unused by some design may still carry a tenon (from a design that uses it). When
 /// the part face it sits on lies, in a design that does not use it, on the floor (a face facing

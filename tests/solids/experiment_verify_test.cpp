@@ -20,18 +20,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// configs/<name>.yaml with absolute design paths and a meshes stage after the plan.
+// configs/<name>.yaml with absolute design paths and, unless it has one, a meshes stage after the plan.
 std::string config_with_meshes(const std::string& name) {
   std::ifstream in(test::source_path("configs/" + name + ".yaml"));
   std::stringstream text;
   text << in.rdbuf();
   std::string out, line;
+  const bool has_meshes = text.str().find("type: exporters.meshes") != std::string::npos;
   const std::string designs = test::source_path("configs/designs/");
   while (std::getline(text, line)) {
     for (std::size_t at = line.find("mesh: designs/"); at != std::string::npos; at = line.find("mesh: designs/"))
       line.replace(at, std::string("mesh: designs/").size(), "mesh: " + designs);
     out += line + "\n";
-    if (line.find("id: plan,") != std::string::npos) out += "  - { id: meshes, type: exporters.meshes }\n";
+    if (!has_meshes && line.find("id: plan,") != std::string::npos)
+      out += "  - { id: meshes, type: exporters.meshes }\n";
   }
   return out;
 }
@@ -46,7 +48,7 @@ TEST(ExperimentVerify, BedCotDeskPartSolidsPassTheGeometricCheck) {
   fs::remove_all(out);
   fs::remove_all(dir / "out.failed");
   const std::string cmd = std::string(cli) + " run " + config.string() + " -o " + out.string() +
-                          " --set pipeline.plan.options.key_search_seconds=0.5 --quiet > " + (dir / "log.txt").string() +
+                          " --set pipeline.plan.options.key_search_nodes=50000 --quiet > " + (dir / "log.txt").string() +
                           " 2>&1";
   const int rc = std::system(cmd.c_str());
   std::ifstream log(dir / "log.txt");

@@ -8,22 +8,27 @@
 /// 2. The co-construction forest: greedy aggregation, substructures common to more designs
 ///    first, several roots when needed.
 /// 3. Breadth-first planning with backtracking. At each node the still-free subgraphs of its
-///    half joints are enumerated (each choice satisfies Eq. 3 and the joint geometry by
-///    construction); a choice is kept when the substructure is a local interlocking group (one
-///    local key) in every design that has it, no functional-stability rule breaks, and no
-///    design becomes provably impossible (PlanChecker::may_complete). Choices where the node
-///    immobilizes its parent's local key (backward dependency) come first (`dependency:
-///    prefer`) or are the only ones (`require`). A node that can form no LIG is passed over.
-///    After the last node the remaining subgraphs are completed by exhaustive search, and the
-///    whole plan must pass the checker: each design interlocking with 1 to max_keys keys and
-///    disassemblable by straight-line removal.
+///    half joints are enumerated together (each choice satisfies Eq. 3 and the joint geometry by
+///    construction). Every choice must keep every design possible (PlanChecker::may_complete:
+///    stability rules, key counts, interlocking and removal bounds). Choices that make the node
+///    a local interlocking group (one local key) in every design that has it come first, those
+///    that also immobilize the parent's local key (backward dependency) before the others
+///    (`dependency: prefer`; `require` keeps only those). With `strict_lig` (the paper's rule)
+///    only LIG-forming choices are kept and a node with none is passed over; without it (the
+///    default) the other feasible choices follow, so the search is complete and an unsuccessful
+///    end is a proof. After the last node the remaining subgraphs are completed exhaustively;
+///    past `tree_candidates` the decisive subgraph order (rif/analysis/plan_search.hpp) takes
+///    over. The whole plan must pass the checker: each design interlocking with 1 to max_keys
+///    keys and disassemblable by straight-line removal.
 /// 4. When stuck: break the orientation association of a part instance that the failing nodes
 ///    involve (flip it by a symmetry of its box, which moves and splits its half joints), then
 ///    try the co-decomposition's other results (feedback instead of giving up).
-/// 5. Fewer keys (the paper "may not achieve minimal number of global keys"): exhaustive
+/// 5. Fewer keys (the paper "may not achieve minimal number of global keys"): a complete
 ///    search for a plan with at most k - 1 keys per design, k the plan's largest key count, down
-///    to 1, within a budget; an exhausted search is a proof that fewer keys are impossible on
-///    that decomposition with those poses.
+///    to 1, within a node budget; an exhausted search is a proof that fewer keys are impossible
+///    on that decomposition with those poses.
+/// 6. When no plan is found, the designs that are impossible on their own are named (each
+///    proven by a search that judges that design alone).
 
 #include <cstddef>
 #include <string>

@@ -12,5 +12,10 @@ pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
   - { id: decomp, type: decomposers.bipartite }
   - { id: plan, type: interlocking.co_construction }
+  # Part solids with their joints, checked by rif verify before OUT is written; a cut list and
+  # assembly instructions per design.
+  - { id: meshes, type: exporters.meshes }
+  - { id: cutlist, type: exporters.cutlist }
+  - { id: instructions, type: exporters.instructions }
   - { id: export_cages, type: exporters.cages }
   - { id: report, type: exporters.decomposition }

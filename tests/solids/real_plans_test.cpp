@@ -2,7 +2,7 @@
 // from the cage files of tests/data/decomposition) with the full joint catalog and the first
 // direction choice of every subgraph: every part mesh is closed, manifold and as large as its
 // exact box solid, builds repeat exactly (also in parallel), every added box finds a pocket in
-// each partner it meets, and the collision count is what the placed solids say.
+// each partner it meets, and no two placed parts overlap.
 
 #include <gtest/gtest.h>
 
@@ -73,8 +73,7 @@ void check_real(const std::vector<std::string>& designs) {
   EXPECT_EQ(serial.warnings, s.warnings);
   // Each design: the collision count is what the pairwise overlaps of placed solids say, and
   // at every connection each box added to either half joint (from any design) lies, within the
-  // partner's cage, in a pocket: it meets none of the partner's material. (Parts may still
-  // overlap elsewhere: an unused tenon, or two joints' tenons meeting inside a third part.)
+  // partner's cage, in a pocket: it meets none of the partner's material.
   const Decomposition& d = plan.decomposition;
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
@@ -84,6 +83,9 @@ void check_real(const std::vector<std::string>& designs) {
     for (std::size_t a = 0; a < dd.cages.size(); ++a)
       for (std::size_t b = a + 1; b < dd.cages.size(); ++b) overlapping += overlap_volume(placed[a], placed[b]) > 0;
     EXPECT_EQ(s.undesirable.designs[di].collisions, overlapping) << dd.design;
+    // Added material is cut back out of parts it has no joint with and out of other parts'
+    // added material, so no two placed parts overlap.
+    EXPECT_EQ(overlapping, 0u) << dd.design;
     for (const PlannedJoint& j : plan.designs[di].joints) {
       const std::size_t side[2] = {j.cage_a.value, j.cage_b.value};
       const HalfJointId half[2] = {j.half_a, j.half_b};

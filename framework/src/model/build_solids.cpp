@@ -51,6 +51,28 @@ bool contains(const Box& outer, const Box& inner) {
   return true;
 }
 
+// `a` less `b`, as up to six disjoint boxes.
+std::vector<Box> subtract(const Box& a, const Box& b) {
+  if (!intersection(a, b).is_proper()) return {a};
+  std::vector<Box> out;
+  Box rest = a;
+  for (int ax = 0; ax < 3; ++ax) {
+    if (rest.min[ax] < b.min[ax]) {
+      Box lo = rest;
+      lo.max[ax] = b.min[ax];
+      out.push_back(lo);
+      rest.min[ax] = b.min[ax];
+    }
+    if (rest.max[ax] > b.max[ax]) {
+      Box hi = rest;
+      hi.min[ax] = b.max[ax];
+      out.push_back(hi);
+      rest.max[ax] = b.max[ax];
+    }
+  }
+  return out;
+}
+
 double area_mm2(const Box& flat, Direction face) {
   const int n = axis(face);
   double a = 1;
@@ -180,6 +202,7 @@ struct CutterSet {
 struct AddedBox {
   Box local;
   JointRole pocket_role = JointRole::Other;
+  JointRole role = JointRole::Other;
   bool operator==(const AddedBox&) const = default;
 };
 
@@ -230,8 +253,20 @@ std::vector<std::optional<Box>> add_room(const JointPlan& plan) {
 // Every part's cutters for one choice of swaps (see the header): added boxes as the types give
 // them, remembered per half joint; the types' removes that receive an added box are left to
 // the pockets made in the second pass, other removes (plain notches) are kept as given.
+// Choices part_cutters leaves to the caller: whether a leaving tenon that would run into a
+// staying part is cut back (else that part gets a channel), and which of the tenons that come
+// close to another design's tenon in a shared partner are cut back (by the number in which
+// part_cutters meets them; `cross_seen` gets how many there are).
+struct CutChoice {
+  bool clip_leaving = false;
+  std::vector<char> cross;
+  mutable std::size_t cross_seen = 0;
+};
+
 std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<JointCuts>& joints,
-                                    const std::vector<char>& swap, Length clearance) {
+                                    const std::vector<char>& swap, Length clearance, const CutChoice& choice) {
+  const bool clip_leaving = choice.clip_leaving;
+  choice.cross_seen = 0;
   const Decomposition& d = plan.decomposition;
   std::vector<CutterSet> cutters(d.parts.size());
   std::vector<std::vector<AddedBox>> added(plan.half_joints.size());  // per half joint, own frame
@@ -272,19 +307,251 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
           pieces.push_back(local);
         }
         for (const Box& piece : pieces) {
-          cutters[cage[x]->part.value].add(half[x], CutterOp::Add, piece, c.role);
-          const AddedBox a{piece, pocket_role};
+          const AddedBox a{piece, pocket_role, c.role};
           auto& list = added[half[x].value];
           if (std::find(list.begin(), list.end(), a) == list.end()) list.push_back(a);
         }
       } else {
         bool receives = false;
         for (const Cutter& a : cuts)
-          if (a.op == CutterOp::Add && idx(a.part) != x && contains(c.box, a.box)) receives = true;
+          if (a.op == CutterOp::Add && idx(a.part) != x && intersection(c.box, a.box).is_proper()) receives = true;
         if (!receives) cutters[cage[x]->part.value].add(half[x], CutterOp::Remove, inverse[x].apply(c.box), c.role);
       }
     }
   }
+  // No added material in a part it is not jointed to. In each design, a box added to a half
+  // joint (for this design or another) that enters the box of a cage the part has no joint
+  // with there is cut back to outside that cage: the plan does not know of it, and nothing
+  // there would receive it. The part is one board in every design, so what is cut away in
+  // one design is gone in all.
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const std::size_t n = dd.cages.size();
+    std::set<std::pair<std::size_t, std::size_t>> jointed;
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      jointed.insert({j.cage_a.value, j.cage_b.value});
+      jointed.insert({j.cage_b.value, j.cage_a.value});
+    }
+    for (std::size_t ci = 0; ci < n; ++ci) {
+      const DecomposedCage& c = dd.cages[ci];
+      if (c.part.value >= halves_of.size()) continue;
+      const Transform inv = c.pose.inverse();
+      for (const HalfJointId h : halves_of[c.part.value]) {
+        std::vector<AddedBox>& list = added[h.value];
+        for (std::size_t oi = 0; oi < n; ++oi) {
+          if (oi == ci || jointed.count({ci, oi})) continue;
+          const Box other = inv.apply(dd.cages[oi].box);
+          std::vector<AddedBox> next;
+          for (const AddedBox& a : list)
+            for (const Box& piece : subtract(a.local, other)) {
+              const AddedBox b{piece, a.pocket_role, a.role};
+              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
+            }
+          list = std::move(next);
+        }
+      }
+    }
+  }
+  // Two tenons side by side in one partner keep a wall between their pockets: without it one
+  // pocket opens into the other, and where the other part is missing (another design) the
+  // first tenon slides out through it.
+  const Length gap = 2 * clearance + kUnitsPerMm;
+  // Nor in the added material of another part: two tenons entering one partner at the same
+  // place (of two parts, or from half joints of two designs) would run into each other. In
+  // each design the added material of a half joint that design does not use gives way to that
+  // of one it uses; between two used (or two unused) ones, the later cage's gives way.
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const std::size_t n = dd.cages.size();
+    std::set<std::pair<std::size_t, std::uint32_t>> used;
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      used.insert({j.cage_a.value, j.half_a.value});
+      used.insert({j.cage_b.value, j.half_b.value});
+    }
+    // Every (cage, half joint) with added material, used ones first, in cage order.
+    std::vector<std::pair<std::size_t, HalfJointId>> order;
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::size_t ci = 0; ci < n; ++ci) {
+        const DecomposedCage& c = dd.cages[ci];
+        if (c.part.value >= halves_of.size()) continue;
+        for (const HalfJointId h : halves_of[c.part.value])
+          if ((used.count({ci, h.value}) != 0) == (pass == 0) && !added[h.value].empty()) order.push_back({ci, h});
+      }
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const auto [ck, hk] = order[k];
+      const Transform inv = dd.cages[ck].pose.inverse();
+      for (std::size_t m = 0; m < k; ++m) {
+        const auto [cm, hm] = order[m];
+        if (dd.cages[cm].part == dd.cages[ck].part) continue;  // one board: never two of it at one place
+        std::vector<Box> others;
+        for (const AddedBox& a : added[hm.value]) {
+          Box o = inv.apply(dd.cages[cm].pose.apply(a.local));
+          for (int ax = 0; ax < 3; ++ax) {
+            o.min[ax] -= gap;
+            o.max[ax] += gap;
+          }
+          others.push_back(o);
+        }
+        for (const Box& other : others) {
+          std::vector<AddedBox> next;
+          for (const AddedBox& a : added[hk.value])
+            for (const Box& piece : subtract(a.local, other)) {
+              const AddedBox b{piece, a.pocket_role, a.role};
+              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
+            }
+          added[hk.value] = std::move(next);
+        }
+      }
+    }
+  }
+  // Nor in the way of another part's added material as a design comes apart: a channel can
+  // be cut through a part, not through another tenon. At each step of a design's disassembly,
+  // where a leaving part's added material, moved along the step, meets a staying part's, the
+  // one of a half joint the design does not use gives way (cut back to outside the other's
+  // path); between two used (or two unused) ones, the leaving one does.
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    const std::size_t n = dd.cages.size();
+    std::set<std::pair<std::size_t, std::uint32_t>> used;
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      used.insert({j.cage_a.value, j.half_a.value});
+      used.insert({j.cage_b.value, j.half_b.value});
+    }
+    Box all = n ? dd.cages.front().box : Box{};
+    for (std::size_t ci = 0; ci < n; ++ci) {
+      all = all.united(dd.cages[ci].box);
+      if (dd.cages[ci].part.value >= halves_of.size()) continue;
+      for (const HalfJointId h : halves_of[dd.cages[ci].part.value])
+        for (const AddedBox& a : added[h.value]) all = all.united(dd.cages[ci].pose.apply(a.local));
+    }
+    const auto sweep = [&](Box b, Direction dir) {
+      const int ax = axis(dir);
+      if (sign(dir) > 0) b.max[ax] = std::max(b.max[ax], all.max[ax] + 1); else b.min[ax] = std::min(b.min[ax], all.min[ax] - 1);
+      return b;
+    };
+    // Cuts `path` (world) out of the added material of half joint `h` on cage `c`.
+    const auto clip = [&](std::size_t c, HalfJointId h, const Box& path) {
+      const Box local = dd.cages[c].pose.inverse().apply(path);
+      std::vector<AddedBox> next;
+      for (const AddedBox& a : added[h.value])
+        for (const Box& piece : subtract(a.local, local)) {
+          const AddedBox b{piece, a.pocket_role, a.role};
+          if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
+        }
+      added[h.value] = std::move(next);
+    };
+    std::vector<int> cluster(n, 0);
+    int clusters = 1;
+    for (const DisassemblyMove& m : plan.designs[di].disassembly.moves) {
+      if (m.parts.empty() || m.distance) continue;
+      bool valid = true;
+      for (const std::size_t i : m.parts) valid = valid && i < n;
+      if (!valid) continue;
+      const int cl = cluster[m.parts[0]];
+      std::vector<char> moving(n, 0);
+      for (const std::size_t i : m.parts) moving[i] = 1;
+      for (const std::size_t g : m.parts) {
+        if (dd.cages[g].part.value >= halves_of.size()) continue;
+        for (std::size_t st = 0; st < n; ++st) {
+          if (moving[st] || cluster[st] != cl || dd.cages[st].part.value >= halves_of.size()) continue;
+          // A leaving tenon that would run into a staying part it is not in: a channel there
+          // would cut that part through (and may open the mortises that hold it), so the
+          // tenon gives way instead.
+          const Box& host = dd.cages[st].box;
+          for (const HalfJointId hg : halves_of[dd.cages[g].part.value]) {
+            if (!clip_leaving) break;
+            const std::vector<AddedBox> ag = added[hg.value];
+            for (const AddedBox& a : ag) {
+              const Box wa = dd.cages[g].pose.apply(a.local);
+              if (intersection(wa, host).is_proper() || !intersection(sweep(wa, m.direction), host).is_proper()) continue;
+              clip(g, hg, sweep(host, opposite(m.direction)));
+            }
+          }
+          for (const HalfJointId hg : halves_of[dd.cages[g].part.value])
+            for (const HalfJointId hs : halves_of[dd.cages[st].part.value]) {
+              const bool ug = used.count({g, hg.value}) != 0, us = used.count({st, hs.value}) != 0;
+              const bool clip_staying = ug && !us;
+              // Work on copies: clip changes the lists.
+              const std::vector<AddedBox> ag = added[hg.value], as = added[hs.value];
+              for (const AddedBox& a : ag)
+                for (const AddedBox& b : as) {
+                  const Box wa = dd.cages[g].pose.apply(a.local), wb = dd.cages[st].pose.apply(b.local);
+                  if (!intersection(sweep(wa, m.direction), wb).is_proper()) continue;
+                  if (clip_staying) clip(st, hs, sweep(wa, m.direction));
+                  else clip(g, hg, sweep(wb, opposite(m.direction)));
+                }
+            }
+        }
+      }
+      for (const std::size_t i : m.parts) cluster[i] = clusters;
+      ++clusters;
+    }
+  }
+  // Across designs too: a partner is one board, so the pocket it gets for a tenon in one
+  // design is there in every design, and must not open the mortise that holds another part's
+  // tenon in another design. Per partner, in its frame, the tenons entering it anywhere keep
+  // the same wall apart; the one met later (design order, then cage order) gives way.
+  {
+    struct Entry {
+      std::size_t design, cage_x, cage_y;
+      HalfJointId half;
+      Box in_host;
+    };
+    std::vector<std::vector<Entry>> per_host(d.parts.size());
+    for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+      const DecomposedDesign& dd = d.designs[di];
+      std::set<std::pair<std::size_t, std::size_t>> seen;
+      for (const PlannedJoint& j : plan.designs[di].joints) {
+        const std::size_t cs[2] = {j.cage_a.value, j.cage_b.value};
+        for (int x = 0; x < 2; ++x) {
+          const std::size_t cx = cs[x], cy = cs[1 - x];
+          if (!seen.insert({cx, cy}).second) continue;
+          const DecomposedCage& X = dd.cages[cx];
+          const DecomposedCage& Y = dd.cages[cy];
+          if (X.part.value >= halves_of.size() || Y.part.value >= per_host.size()) continue;
+          const Transform to_y = Y.pose.inverse();
+          const Box own_y{{0, 0, 0}, d.part(Y.part).size};
+          for (const HalfJointId h : halves_of[X.part.value])
+            for (const AddedBox& a : added[h.value]) {
+              const Box b = to_y.apply(X.pose.apply(a.local));
+              if (intersection(b, own_y).is_proper()) per_host[Y.part.value].push_back({di, cx, cy, h, b});
+            }
+        }
+      }
+    }
+    for (std::vector<Entry>& list : per_host)
+      for (std::size_t k = 1; k < list.size(); ++k)
+        for (std::size_t m = 0; m < k; ++m) {
+          const Entry& ek = list[k];
+          const Entry& em = list[m];
+          if (ek.design == em.design) continue;  // within a design: done above
+          const DecomposedDesign& dk = d.designs[ek.design];
+          if (d.designs[em.design].cages[em.cage_x].part == dk.cages[ek.cage_x].part) continue;
+          Box o = em.in_host;
+          for (int ax = 0; ax < 3; ++ax) {
+            o.min[ax] -= gap;
+            o.max[ax] += gap;
+          }
+          if (!intersection(o, ek.in_host).is_proper()) continue;
+          // Tenons that share room in the partner (of parts taking each other's place in two
+          // designs) share one pocket: nothing to keep apart.
+          if (intersection(em.in_host, ek.in_host).is_proper()) continue;
+          const std::size_t id = choice.cross_seen++;
+          if (id >= choice.cross.size() || !choice.cross[id]) continue;
+          // o in the frame of ek's part: host frame -> world of ek's design -> ek's part.
+          const Box local = dk.cages[ek.cage_x].pose.inverse().apply(dk.cages[ek.cage_y].pose.apply(o));
+          std::vector<AddedBox> next;
+          for (const AddedBox& a : added[ek.half.value])
+            for (const Box& piece : subtract(a.local, local)) {
+              const AddedBox b{piece, a.pocket_role, a.role};
+              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
+            }
+          added[ek.half.value] = std::move(next);
+        }
+  }
+  for (const PlannedHalfJoint& h : plan.half_joints)
+    for (const AddedBox& a : added[h.id.value])
+      if (h.part.value < cutters.size()) cutters[h.part.value].add(h.id, CutterOp::Add, a.local, a.role);
   // The pockets. In every design a half joint carries all the material added to it by any of
   // its connections (the part is the same board everywhere), so at each connection the partner
   // gets a pocket for each of those boxes, not only for the ones this connection made: a pocket
@@ -440,6 +707,32 @@ void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids,
   }
 }
 
+// How many of the blockings the plan relies on the solids lose: at every planned joint, the
+// part should be held by its partner along every direction but its free one; a move of a
+// little more than the play of a pocket that meets nothing is a blocking lost (a channel or a
+// cut-back tenon opened the way).
+std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& solids, Length clearance) {
+  const Decomposition& d = plan.decomposition;
+  const Length delta = 2 * clearance + 2;  // micrometres: the play of a pocket, and a little
+  std::size_t lost = 0;
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+    const DecomposedDesign& dd = d.designs[di];
+    for (const PlannedJoint& j : plan.designs[di].joints) {
+      const DecomposedCage& ca = dd.cages.at(j.cage_a.value);
+      const DecomposedCage& cb = dd.cages.at(j.cage_b.value);
+      const BoxSolid pb = transformed(solids.at(cb.part.value), cb.pose);
+      for (int dir = 0; dir < 6; ++dir) {
+        const Direction w = Direction(dir);
+        if (w == j.free_of_a) continue;
+        Transform t = ca.pose;
+        t.translation[axis(w)] += sign(w) * delta;
+        if (overlap_volume(transformed(solids.at(ca.part.value), t), pb) <= 0) ++lost;
+      }
+    }
+  }
+  return lost;
+}
+
 }  // namespace
 
 PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
@@ -497,7 +790,9 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
       for (const Cutter& c : jc.plain)
         if (c.op == CutterOp::Add && facts.exposure[(c.part == JointPart::A ? j.half_a : j.half_b).value] > kInner)
           jc.exposed = true;
-      if (jc.exposed && options.swap_ground_tenons) {
+      // Also where the type can swap at all: a tenon cut back where it would stand in a part
+      // it has no joint with (another design) may hold better as the partner's.
+      if (options.swap_ground_tenons) {
         try {
           jc.swapped = type.swapped_cutters(*ctx, j.free_of_a);
         } catch (const std::invalid_argument&) {
@@ -515,12 +810,39 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
   // every joint that adds to it swaps, so the first moves swap those together; then single
   // joints are toggled.
   std::vector<char> swap(joints.size(), 0);
+  // Where a leaving tenon would run into a part that stays, either that part gets a channel or
+  // the tenon is cut back; the plan's whole choice is the one that keeps more of the blockings
+  // its joints rely on (channels on a tie).
+  CutChoice cut;
+  {
+    const auto lost_with = [&](const CutChoice& c) {
+      return lost_blockings(plan, box_solids(d, part_cutters(plan, joints, swap, out.clearance, c)), out.clearance);
+    };
+    std::size_t best = lost_with(cut);
+    CutChoice clip = cut;
+    clip.clip_leaving = true;
+    const std::size_t lost_clip = lost_with(clip);
+    if (lost_clip < best) {
+      best = lost_clip;
+      cut = clip;
+    }
+    // Then each cross-design cut-back, kept only when it gives back a blocking.
+    lost_with(cut);
+    const std::size_t n = std::min<std::size_t>(cut.cross_seen, 400);
+    cut.cross.assign(n, 0);
+    for (std::size_t i = 0; i < n && best > 0; ++i) {
+      cut.cross[i] = 1;
+      const std::size_t l = lost_with(cut);
+      if (l < best) best = l; else cut.cross[i] = 0;
+    }
+  }
   const auto penalty = [&](const std::vector<char>& choice) {
-    const std::vector<CutterSet> cutters = part_cutters(plan, joints, choice, out.clearance);
+    const std::vector<CutterSet> cutters = part_cutters(plan, joints, choice, out.clearance, cut);
     const std::vector<BoxSolid> solids = box_solids(d, cutters);
     UndesirableReport r = report_of(plan, facts, carries_added(plan, cutters), nullptr, nullptr);
     if (options.check_collisions) find_collisions(plan, solids, r, nullptr);
-    return r.penalty();
+    // A swap must not give away a blocking the plan relies on; one that gives one back counts.
+    return r.penalty() + double(lost_blockings(plan, solids, out.clearance));
   };
   if (options.swap_ground_tenons) {
     std::vector<std::vector<std::size_t>> moves;
@@ -586,7 +908,7 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
   }
 
   // The solids, one part at a time (independent, so in parallel when asked).
-  const std::vector<CutterSet> cutters = part_cutters(plan, joints, swap, out.clearance);
+  const std::vector<CutterSet> cutters = part_cutters(plan, joints, swap, out.clearance, cut);
   out.parts.resize(d.parts.size());
   std::vector<SolidMeshReport> mesh_reports(d.parts.size());
   const auto make = [&](std::size_t i) {

@@ -28,7 +28,18 @@
 ///
 /// Added boxes are first clipped, in the part's frame, to the intersection of the boxes of all
 /// the partners their half joint meets in any design (an add left empty is dropped), so that no
-/// tenon stands out of one partner into a third part. At every connection the partner gets a
+/// tenon stands out of one partner into a third part. Then they are cut back, in every design,
+/// (1) to outside the box of every part they have no joint with there (a half joint unused in a
+/// design keeps no tenon in a neighbour that touches it), (2) to outside the added material of
+/// other parts, with a wall of 2 * clearance + 1 mm between tenons side by side in one partner
+/// (the one of a half joint the design does not use, else the later cage's, gives way), and
+/// (3) to outside the path of another part's added material at each disassembly step. Some
+/// choices are judged on the exact box solids by how many of the plan's blockings (a part held
+/// by its partner along every direction but the joint's free one) they keep: whether a leaving
+/// tenon that would run into a staying part is cut back or that part gets a channel; which
+/// tenons close to another design's tenon in a shared partner are cut back (each only when it
+/// gives back a blocking); and the swaps below, whose penalty counts the blockings lost. At
+/// every connection the partner gets a
 /// pocket for the added material of every half joint of the part that reaches into it (also of
 /// half joints that design does not use). Finally each step of a design's disassembly gets
 /// channels: a staying part's tenon standing in a leaving part's box is swept along the move
@@ -40,7 +51,8 @@
 /// the part face it sits on lies, in a design that does not use it, on the floor (a face facing
 /// -z at the design's lowest z) or elsewhere on the design's bounding box, the tenon would stand
 /// out of the floor (the leg wobbles) or out of the outer side. With `swap_ground_tenons` the
-/// joint's roles may then be exchanged at that connection (JointType::swapped_cutters: the
+/// joint's roles may then be exchanged at that connection (also at other connections whose
+/// type can swap, where that keeps more of the plan's blockings) (JointType::swapped_cutters: the
 /// partner gets the tenon, this part the mortise), when the type can. Swaps are chosen greedily
 /// on the exact box solids: each candidate swap is kept when it lowers the plan's
 /// UndesirableReport::penalty, so a swap that only moves the tenon onto an exposed face of the

@@ -143,8 +143,10 @@ const Experiment& experiment(const std::string& name) {
   auto e = std::make_unique<Experiment>();
   pipeline::RunOptions options;
   options.output_dir = test::scratch_dir("baselines-" + name);
-  const pipeline::ExperimentRun run =
-      pipeline::run_experiment(test::source_path("configs/" + name + ".yaml"), {}, registry(), options, "decomp");
+  // Seed 1 pinned: the counts these tests rely on (a valid B2 plan within their trials) were
+  // taken on the seed-1 decompositions, whatever seed a shipped config picks.
+  const pipeline::ExperimentRun run = pipeline::run_experiment(test::source_path("configs/" + name + ".yaml"),
+                                                               {"seed=1"}, registry(), options, "decomp");
   e->decomposition = run.context->get<Decomposition>();
   for (const char* type : {"joints.mortise_tenon", "joints.halved", "joints.dovetail"}) {
     config::Diagnostics diags;
@@ -569,6 +571,7 @@ std::string config_with_stage(const std::string& name, const std::string& stage)
   EXPECT_EQ(pipeline[pipeline.size() - 1]["id"].as<std::string>(), "decomp") << name;
   pipeline.push_back(YAML::Load(stage));
   config["pipeline"] = pipeline;
+  config["seed"] = 1;  // as in experiment(): the seed-1 decompositions
   YAML::Emitter out;
   out << config;
   return test::write_file(test::scratch_dir("baseline-config-" + name), name + ".yaml", out.c_str());

@@ -15,6 +15,7 @@
 #include "rif/analysis/interlocking.hpp"
 #include "rif/analysis/plan_check.hpp"
 #include "rif/config/constraints.hpp"
+#include "rif/model/build_solids.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/pipeline/stage.hpp"
@@ -126,6 +127,16 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
       }
     }
     if (name == "ladder_stool_hand_truck") EXPECT_GT(rules_hit, 0u) << "the rules of the config reach no part";
+    // The tidy pass is a preference: it never makes the undesirable estimate worse, and the plan
+    // it leaves is the one whose estimate is reported.
+    double before = -1, after = -1;
+    for (const auto& [figure, value] : plan.stats.figures) {
+      if (figure == "undesirable_before_tidy") before = value;
+      if (figure == "undesirable_after_tidy") after = value;
+    }
+    ASSERT_GE(before, 0.0) << name;
+    EXPECT_LE(after, before) << name;
+    EXPECT_NEAR(score_undesirable(plan).penalty(), after, 1e-6) << name;
     std::string line;
     for (const DesignPlan& d : plan.designs) {
       EXPECT_GE(d.keys.size(), 1u) << name << " " << d.design;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "rif/analysis/plan_search.hpp"
+#include "rif/model/build_solids.hpp"
 #include "rif/model/substructures.hpp"
 #include "rif/plugin/registry.hpp"
 
@@ -329,6 +330,9 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
     s.field("try_alternatives", &Options::try_alternatives,
             "try the co-decomposition's other results when the best cannot be planned");
     s.field("minimize_keys", &Options::minimize_keys, "search for plans with fewer keys after the first");
+    s.field("tidy", &Options::tidy,
+            "prefer plans with fewer undesirable features (unused half joints, tenons on outer and floor faces)");
+    s.field("tidy_candidates", &Options::tidy_candidates, "most alternative solutions the tidy pass tries").ge(0);
     s.field("key_search_nodes", &Options::key_search_nodes,
             "search nodes of each fewer-keys search (a count, so the result does not depend on speed)")
         .ge(1);
@@ -603,6 +607,47 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
       out.stats.fewer_keys_impossible = true;
       out.stats.key_bound_note += "; one key per design is the least possible";
     }
+  }
+  // Tidiness as a preference (paper section 7 discarded such results by hand): one pass over
+  // the subgraphs, taking another of a subgraph's solutions when the plan stays valid with no
+  // more keys per design and the undesirable estimate (unused half joints and tenons on outer
+  // and floor faces) goes down.
+  if (options_.tidy) {
+    const auto penalty_of = [&](std::span<const DirectionCode> codes) {
+      return score_undesirable(make_joint_plan(solved.decomposition, solved.model, codes, solved.catalog)).penalty();
+    };
+    double best = penalty_of(out.codes);
+    const double before = best;
+    std::size_t changes = 0, tried = 0;
+    std::vector<DirectionCode> codes = out.codes;
+    for (const JointSubgraph& sub : solved.model.subgraphs) {
+      if (sub.solutions.size() < 2 || tried >= options_.tidy_candidates) continue;
+      const std::vector<DirectionCode> keep = codes;
+      for (const auto& solution : sub.solutions) {
+        if (tried >= options_.tidy_candidates) break;
+        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(solution[t]);
+        if (codes == keep) continue;
+        ++tried;
+        if (solved.checker->check(codes) != PlanVerdict::Valid || largest_keys(codes) > most) {
+          codes = keep;
+          continue;
+        }
+        const double p = penalty_of(codes);
+        if (p < best - 1e-9) {
+          best = p;
+          out.codes = codes;
+          ++changes;
+          break;
+        }
+        codes = keep;
+      }
+      codes = out.codes;
+    }
+    out.stats.figures.push_back({"undesirable_before_tidy", before});
+    out.stats.figures.push_back({"undesirable_after_tidy", best});
+    ctx.info("co_construction: tidy pass: undesirable estimate " + std::to_string(before) + " -> " +
+             std::to_string(best) + " (" + std::to_string(changes) + " subgraphs changed, " + std::to_string(tried) +
+             " candidates)");
   }
   TreePlanner describer(solved, *solved.checker, options_, deadline);
   out.ligs = describer.describe(out.codes);

@@ -29,6 +29,9 @@
 ///    on that decomposition with those poses.
 /// 6. When no plan is found, the designs that are impossible on their own are named (each
 ///    proven by a search that judges that design alone).
+/// 7. Tidiness as a preference (`tidy`): other solutions of each subgraph are tried where the
+///    plan stays valid with no more keys, and kept when rif::score_undesirable's estimate
+///    (unused half joints and tenons on outer and floor faces) goes down.
 
 #include <cstddef>
 #include <string>
@@ -76,6 +79,12 @@ class CoConstruction : public pipeline::InterlockingStage {
     bool try_alternatives = true;
     /// Search for plans with fewer keys after the first plan.
     bool minimize_keys = true;
+    /// After the key search, one pass over the subgraphs that takes another solution where the
+    /// plan stays valid, with no more keys, and the undesirable estimate of rif::score_undesirable
+    /// (unused half joints and tenons on outer and floor faces) goes down.
+    bool tidy = true;
+    /// Most alternative solutions the tidy pass tries.
+    std::size_t tidy_candidates = 200;
     /// Search nodes of each fewer-keys search. A count rather than a time, so that the same
     /// seed gives the same plan on any machine.
     std::size_t key_search_nodes = 300000;

@@ -48,6 +48,9 @@ std::shared_ptr<const PlanningProblem> InterlockingStage::make_problem(const Dec
   auto p = std::make_shared<PlanningProblem>();
   p->decomposition = d;
   p->decomposition.alternatives.clear();  // a problem is one decomposition; the stage keeps the list
+  // The bipartite correspondence graphs are the co-decomposition's working state, not part of
+  // the result planned on; strategies copy problems often (association breaks), so they go.
+  p->decomposition.pairs.clear();
   p->model = build_joint_graph(p->decomposition, catalog_);
   p->catalog = catalog_;
   p->stability = stability_;

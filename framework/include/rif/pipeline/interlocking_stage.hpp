@@ -47,7 +47,9 @@ void add_common_fields(config::Schema<Options>& s) {
 
 /// Everything a strategy plans with. Built once per decomposition tried.
 struct PlanningProblem {
-  /// The decomposition being planned (one of the K results, possibly with flipped poses).
+  /// The decomposition being planned (one of the K results, possibly with flipped poses),
+  /// without its alternatives and its pair graphs (DesignPairGraph, the co-decomposition's
+  /// working state).
   Decomposition decomposition;
   /// Its half-joint model, built with the catalog.
   JointGraphModel model;

@@ -21,11 +21,15 @@
 #include "rif/model/joint_plan.hpp"
 #include "rif/model/joint_type.hpp"
 #include "rif/pipeline/context.hpp"
+#include "support/decomposition_fixtures.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace rif::fab_test {
 
+using test::add_cage;
+using test::add_design;
+using test::add_part;
 using test::box;
 using test::mm;
 
@@ -277,41 +281,7 @@ inline std::vector<std::vector<std::string>> parse_csv(const std::string& text) 
   }
   return rows;
 }
-
-// ---- decompositions and plans ---------------------------------------------------------------
-
-inline void add_part(Decomposition& d, double sx, double sy, double sz) {
-  DecompositionPart p;
-  p.id = PartId(static_cast<PartId::value_type>(d.parts.size()));
-  p.name = "P" + std::to_string(d.parts.size() + 1);
-  p.size = {mm(sx), mm(sy), mm(sz)};
-  d.parts.push_back(p);
-}
-
-inline void add_design(Decomposition& d, const std::string& name) {
-  d.designs.push_back(DecomposedDesign{});
-  d.designs.back().design = name;
-}
-
 // A cage filled by `part` placed by a pure translation onto `b`.
-inline void add_cage(Decomposition& d, std::size_t design, const std::string& label, const Box& b, std::size_t part) {
-  DecomposedDesign& dd = d.designs[design];
-  DecomposedCage c;
-  c.id = CageId(static_cast<CageId::value_type>(dd.cages.size()));
-  c.label = label;
-  c.box = b;
-  c.origin = c.id;
-  c.reference = b;
-  c.part = PartId(static_cast<PartId::value_type>(part));
-  c.pose = Transform{Rotation(), b.min};
-  EXPECT_EQ(c.pose.apply(Box{{0, 0, 0}, d.parts[part].size}), b) << label;
-  c.candidate_poses.push_back(Rotation());
-  dd.cages.push_back(c);
-  std::vector<DesignId>& uses = d.parts[part].designs;
-  const DesignId id(static_cast<DesignId::value_type>(design));
-  if (uses.empty() || uses.back() != id) uses.push_back(id);
-}
-
 // Two designs of three parts (mm): P1 leg 20 x 20 x 100, P2 board 200 x 20 x 20, P3 foot
 // 100 x 20 x 20.
 //   "tee":  leg [0,0,0]-[20,20,100], board [0,0,100]-[200,20,120] on top, foot
@@ -363,8 +333,7 @@ inline JointPlan plan_for(const Decomposition& d, std::size_t pick = 0) {
   for (const JointSubgraph& sub : model.subgraphs) {
     EXPECT_FALSE(sub.solutions.empty());
     if (sub.solutions.empty()) continue;
-    const auto& sol = sub.solutions[std::min(pick, sub.solutions.size() - 1)];
-    for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
+    assign_solution(sub, std::min(pick, sub.solutions.size() - 1), codes);
   }
   return make_joint_plan(d, std::move(model), codes, catalog);
 }

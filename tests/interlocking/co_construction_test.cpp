@@ -126,7 +126,9 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
           EXPECT_GT(group.count(), 1u) << name << " " << d.design << ": a key can fall out along -z";
       }
     }
-    if (name == "ladder_stool_hand_truck") EXPECT_GT(rules_hit, 0u) << "the rules of the config reach no part";
+    if (name == "ladder_stool_hand_truck") {
+      EXPECT_GT(rules_hit, 0u) << "the rules of the config reach no part";
+    }
     // The tidy pass is a preference: it never makes the undesirable estimate worse, and the plan
     // it leaves is the one whose estimate is reported.
     double before = -1, after = -1;
@@ -213,7 +215,9 @@ TEST(InterlockingConformance, EveryStrategyPublishesOnlyPlansTheAnalyzerAccepts)
       }
     }
     std::printf("[conformance] %-36s solved %zu of %zu fixtures\n", s.c_str(), solved, configs.size());
-    if (s == "interlocking.co_construction") EXPECT_EQ(solved, configs.size());
+    if (s == "interlocking.co_construction") {
+      EXPECT_EQ(solved, configs.size());
+    }
   }
 }
 

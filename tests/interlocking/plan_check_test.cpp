@@ -32,24 +32,32 @@ Assembly assembly_of(const Decomposition& d, const JointGraphModel& m, std::size
   return a;
 }
 
+// Checker options with at most `n` keys and no stability rule.
+PlanCheckOptions keys_at_most(std::size_t n) {
+  PlanCheckOptions o;
+  o.max_keys = n;
+  return o;
+}
+
+// A random complete plan: one solution per subgraph, drawn uniformly. False (and `codes`
+// partly written) when a subgraph has no solution, so there is no complete plan to draw.
+bool random_plan(const JointGraphModel& m, std::mt19937_64& rng, std::vector<DirectionCode>& codes) {
+  for (const JointSubgraph& sub : m.subgraphs) {
+    if (sub.solutions.empty()) return false;
+    assign_solution(sub, rng() % sub.solutions.size(), codes);
+  }
+  return true;
+}
+
 TEST(PlanChecker, AgreesWithTheGeneralAnalyzerOnRandomPlans) {
   std::size_t compared = 0, valid = 0, assemblable = 0, interlocking = 0;
   for (const std::string& name : test::paper_experiments()) {
     const test::PlannedExperiment e = test::experiment_problem(name);
-    const PlanChecker checker(e.decomposition, e.model, {.max_keys = 64});
+    const PlanChecker checker(e.decomposition, e.model, keys_at_most(64));
     std::mt19937_64 rng(7);
     std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
     for (int trial = 0; trial < 300; ++trial) {
-      bool empty = false;
-      for (const JointSubgraph& sub : e.model.subgraphs) {
-        if (sub.solutions.empty()) {
-          empty = true;
-          break;
-        }
-        const auto& sol = sub.solutions[rng() % sub.solutions.size()];
-        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
-      }
-      if (empty) break;  // a contradictory subgraph: no complete plan to compare
+      if (!random_plan(e.model, rng, codes)) break;  // a contradictory subgraph: no complete plan to compare
       for (std::size_t di = 0; di < e.decomposition.designs.size(); ++di) {
         const DesignCheck fast = checker.check_design(di, codes);
         const Assembly a = assembly_of(e.decomposition, e.model, di, codes);
@@ -88,21 +96,12 @@ TEST(PlanChecker, MayCompleteNeverRulesOutAValidPlan) {
   std::size_t partials = 0;
   for (const std::string& name : test::paper_experiments()) {
     const test::PlannedExperiment e = test::experiment_problem(name);
-    const PlanChecker checker(e.decomposition, e.model, {.max_keys = 3});
+    const PlanChecker checker(e.decomposition, e.model, keys_at_most(3));
     std::mt19937_64 rng(11);
     std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
     std::size_t found = 0;
     for (int trial = 0; trial < 200000 && found < 20; ++trial) {
-      bool empty = false;
-      for (const JointSubgraph& sub : e.model.subgraphs) {
-        if (sub.solutions.empty()) {
-          empty = true;
-          break;
-        }
-        const auto& sol = sub.solutions[rng() % sub.solutions.size()];
-        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
-      }
-      if (empty) break;
+      if (!random_plan(e.model, rng, codes)) break;
       if (checker.check(codes) != PlanVerdict::Valid) continue;
       ++found;
       for (int k = 0; k < 20; ++k) {
@@ -123,20 +122,19 @@ TEST(PlanChecker, MayCompleteNeverRulesOutAValidPlan) {
 TEST(PlanChecker, MayCompleteRulesOutHopelessPartialPlans) {
   // On a design, a partial plan that already gives more than max_keys sure keys is hopeless.
   const test::PlannedExperiment e = test::experiment_problem("step_ladder_chair");
-  const PlanChecker strict(e.decomposition, e.model, {.max_keys = 1});
+  const PlanChecker strict(e.decomposition, e.model, keys_at_most(1));
   std::mt19937_64 rng(3);
   std::size_t ruled_out = 0, tried = 0;
   std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
   for (int trial = 0; trial < 2000; ++trial) {
-    for (const JointSubgraph& sub : e.model.subgraphs) {
-      const auto& sol = sub.solutions[rng() % sub.solutions.size()];
-      for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(sol[t]);
-    }
+    ASSERT_TRUE(random_plan(e.model, rng, codes));
     for (std::size_t di = 0; di < strict.design_count(); ++di) {
       ++tried;
       const bool maybe = strict.may_complete(di, codes);
       // With everything assigned, may_complete is a necessary condition of validity...
-      if (strict.check_design(di, codes).verdict == PlanVerdict::Valid) ASSERT_TRUE(maybe);
+      if (strict.check_design(di, codes).verdict == PlanVerdict::Valid) {
+        ASSERT_TRUE(maybe);
+      }
       ruled_out += !maybe;
     }
   }

@@ -35,57 +35,20 @@
 #include "rif/plugin/builtin.hpp"
 #include "rif/plugin/registry.hpp"
 #include "support/files.hpp"
+#include "support/decomposition_fixtures.hpp"
 #include "support/fixtures.hpp"
 #include "support/paths.hpp"
 
 namespace rif {
 namespace {
 
+using test::add_cage;
+using test::add_design;
+using test::add_part;
 using test::box;
 using test::mm;
-
-Vec3i abs3(const Vec3i& v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
-
 // ---------------------------------------------------------------------------------------------
 // Hand-made decompositions.
-
-void add_part(Decomposition& d, double sx, double sy, double sz) {
-  DecompositionPart p;
-  p.id = PartId(static_cast<PartId::value_type>(d.parts.size()));
-  p.name = "P" + std::to_string(d.parts.size() + 1);
-  p.size = {mm(sx), mm(sy), mm(sz)};
-  d.parts.push_back(p);
-}
-
-void add_design(Decomposition& d, const std::string& name) {
-  d.designs.push_back(DecomposedDesign{});
-  d.designs.back().design = name;
-}
-
-// A cage of the last design filled by `part` under rotation `r`, translated onto `b`.
-void add_cage(Decomposition& d, const std::string& label, const Box& b, std::size_t part,
-              const Rotation& r = Rotation()) {
-  const std::size_t design = d.designs.size() - 1;
-  DecomposedDesign& dd = d.designs[design];
-  DecomposedCage c;
-  c.id = CageId(static_cast<CageId::value_type>(dd.cages.size()));
-  c.label = label;
-  c.box = b;
-  c.origin = c.id;
-  c.reference = b;
-  c.part = PartId(static_cast<PartId::value_type>(part));
-  const Vec3i size = d.parts[part].size;
-  const Box rotated = r.apply(Box{{0, 0, 0}, size});
-  c.pose = Transform{r, b.min - rotated.min};
-  ASSERT_EQ(c.pose.apply(Box{{0, 0, 0}, size}), b) << label;
-  for (const Rotation& q : Rotation::all())
-    if (abs3(q.apply(size)) == b.size()) c.candidate_poses.push_back(q);
-  dd.cages.push_back(c);
-  std::vector<DesignId>& uses = d.parts[part].designs;
-  const DesignId id(static_cast<DesignId::value_type>(design));
-  if (uses.empty() || uses.back() != id) uses.push_back(id);
-}
-
 // Two designs of four boards (mm):
 //   "ring": a frame standing in the xz plane: bottom P1 [0,0,0]-[100,20,20], posts P2
 //           [0,0,20]-[20,20,80] and P3 [80,0,20]-[100,20,80], top P4 [0,0,80]-[100,20,100].

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/decomposition_fixtures.hpp"
 #include "support/fixtures.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
@@ -22,47 +23,12 @@ namespace rif {
 namespace {
 
 using test::mm;
+using test::add_cage;
+using test::add_design;
+using test::add_part;
 using test::box;
-
-Vec3i abs3(const Vec3i& v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
-
 // A part of extent `size` (mm).
-void add_part(Decomposition& d, double sx, double sy, double sz) {
-  DecompositionPart p;
-  p.id = PartId(static_cast<PartId::value_type>(d.parts.size()));
-  p.name = "P" + std::to_string(d.parts.size() + 1);
-  p.size = {mm(sx), mm(sy), mm(sz)};
-  d.parts.push_back(p);
-}
-
 // A cage of `design` filled by `part` with rotation `r`; the translation puts the part on `b`.
-void add_cage(Decomposition& d, std::size_t design, const std::string& label, const Box& b, std::size_t part,
-              const Rotation& r = Rotation()) {
-  DecomposedDesign& dd = d.designs[design];
-  DecomposedCage c;
-  c.id = CageId(static_cast<CageId::value_type>(dd.cages.size()));
-  c.label = label;
-  c.box = b;
-  c.origin = c.id;
-  c.reference = b;
-  c.part = PartId(static_cast<PartId::value_type>(part));
-  const Vec3i size = d.parts[part].size;
-  const Box rotated = r.apply(Box{{0, 0, 0}, size});
-  c.pose = Transform{r, b.min - rotated.min};
-  EXPECT_EQ(c.pose.apply(Box{{0, 0, 0}, size}), b) << label;
-  for (const Rotation& q : Rotation::all())
-    if (abs3(q.apply(size)) == b.size()) c.candidate_poses.push_back(q);
-  dd.cages.push_back(c);
-  std::vector<DesignId>& uses = d.parts[part].designs;
-  const DesignId id(static_cast<DesignId::value_type>(design));
-  if (uses.empty() || uses.back() != id) uses.push_back(id);
-}
-
-void add_design(Decomposition& d, const std::string& name) {
-  d.designs.push_back(DecomposedDesign{});
-  d.designs.back().design = name;
-}
-
 // Merged joint locations as the decomposer computes them.
 void fill_joints(Decomposition& d) {
   const auto locations = joint_locations(d);

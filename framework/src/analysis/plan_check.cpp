@@ -7,6 +7,15 @@
 
 namespace rif {
 
+void assign_solution(const JointSubgraph& sub, std::size_t solution, std::span<DirectionCode> plan) {
+  const std::vector<Direction>& dirs = sub.solutions.at(solution);
+  for (std::size_t t = 0; t < sub.half_joints.size(); ++t) plan[sub.half_joints[t].value] = code_of(dirs[t]);
+}
+
+void clear_solution(const JointSubgraph& sub, std::span<DirectionCode> plan) {
+  for (const HalfJointId h : sub.half_joints) plan[h.value] = kUnassigned;
+}
+
 std::string_view to_string(PlanVerdict verdict) {
   switch (verdict) {
     case PlanVerdict::Valid: return "valid";

@@ -95,17 +95,17 @@ struct Search {
   bool dfs(std::size_t depth) {
     if (depth == order.size()) return valid();
     const JointSubgraph& sub = model.subgraphs[order[depth]];
-    for (const auto& solution : sub.solutions) {
+    for (std::size_t s = 0; s < sub.solutions.size(); ++s) {
       if (over_budget()) {
         out_of_budget = true;
         return false;
       }
       ++nodes;
-      for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(solution[t]);
+      assign_solution(sub, s, codes);
       if (feasible() && dfs(depth + 1)) return true;
       if (out_of_budget) return false;
     }
-    for (const HalfJointId h : sub.half_joints) codes[h.value] = kUnassigned;
+    clear_solution(sub, codes);
     return false;
   }
 };

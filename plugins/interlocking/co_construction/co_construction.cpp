@@ -29,6 +29,8 @@ struct Attempt {
   std::size_t backtracks = 0;
   // Nodes at which no choice formed an LIG in all their designs.
   std::size_t without_lig = 0;
+  // Found (or exhausted) by the decisive-order search after the tree order's budget.
+  bool by_fallback = false;
   // Cages of those nodes, with how often: where to break an association.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> trouble;
 };
@@ -76,12 +78,12 @@ class TreePlanner {
     for (std::size_t i = 0; i < forest_.nodes.size(); ++i) {
       const Substructure& s = subs_[forest_.nodes[i].substructure];
       for (const SubstructureInstance& in : s.instances) {
-        const GroupCheck g = checker_.check_group(in.design.value, in.cages, codes);
-        if (!g.complete || !g.interlocking || std::popcount(g.keys) != 1) continue;
+        const std::optional<CageId> key = local_key(in.design.value, in.cages, codes);
+        if (!key) continue;
         LigGroup lig;
         lig.node = i;
         lig.cages = in.cages;
-        lig.key = in.cages[static_cast<std::size_t>(std::countr_zero(g.keys))];
+        lig.key = *key;
         const int parent = forest_.nodes[i].parent;
         if (parent >= 0) {
           const auto it = where.find({static_cast<std::size_t>(parent), in.design.value});
@@ -117,6 +119,15 @@ class TreePlanner {
     return budget_hit_;
   }
 
+  // The local key of `cages` under `codes` when they form a local interlocking group (all
+  // their connections assigned, interlocking with exactly one key); nullopt otherwise.
+  std::optional<CageId> local_key(std::uint32_t design, const std::vector<CageId>& cages,
+                                  std::span<const DirectionCode> codes) const {
+    const GroupCheck g = checker_.check_group(design, cages, codes);
+    if (!g.complete || !g.interlocking || std::popcount(g.keys) != 1) return std::nullopt;
+    return cages[static_cast<std::size_t>(std::countr_zero(g.keys))];
+  }
+
   // Whether the child's joints immobilize the parent's local key: in the union of the two
   // groups, the key can no longer move alone.
   bool immobilizes(std::uint32_t design, const std::vector<CageId>& parent_cages, CageId parent_key,
@@ -132,13 +143,11 @@ class TreePlanner {
   }
 
   void assign(std::size_t sg, std::size_t solution) {
-    const JointSubgraph& sub = p_.model.subgraphs[sg];
-    for (std::size_t t = 0; t < sub.half_joints.size(); ++t)
-      codes_[sub.half_joints[t].value] = code_of(sub.solutions[solution][t]);
+    assign_solution(p_.model.subgraphs[sg], solution, codes_);
     assigned_[sg] = true;
   }
   void unassign(std::size_t sg) {
-    for (const HalfJointId h : p_.model.subgraphs[sg].half_joints) codes_[h.value] = kUnassigned;
+    clear_solution(p_.model.subgraphs[sg], codes_);
     assigned_[sg] = false;
   }
 
@@ -166,10 +175,10 @@ class TreePlanner {
     c.dependent = 0;
     for (std::size_t u = 0; u < s.instances.size(); ++u) {
       const SubstructureInstance& in = s.instances[u];
-      const GroupCheck g = checker_.check_group(in.design.value, in.cages, codes_);
-      if (!g.complete || !g.interlocking || std::popcount(g.keys) != 1) continue;
+      const std::optional<CageId> key = local_key(in.design.value, in.cages, codes_);
+      if (!key) continue;
       ++c.ligs;
-      keys[u] = in.cages[static_cast<std::size_t>(std::countr_zero(g.keys))];
+      keys[u] = *key;
     }
     c.lig = c.ligs == s.instances.size();
     if (!c.lig || node.parent < 0 || o_.dependency == "off") return;
@@ -280,6 +289,24 @@ class TreePlanner {
   bool budget_hit_ = false;
 };
 
+// The tree order, then, past its candidate budget and while time remains, the decisive order
+// exhaustively (at most `fallback_nodes` nodes; 0: no limit), which keeps the search complete:
+// an Exhausted result from either is a proof.
+Attempt tree_then_decisive(TreePlanner& planner, const JointGraphModel& model, const PlanChecker& checker,
+                           Clock::time_point deadline, std::size_t fallback_nodes) {
+  Attempt a = planner.run();
+  if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) return a;
+  PlanSearchOptions so;
+  so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
+  so.max_nodes = fallback_nodes;
+  const PlanSearchResult r = exhaustive_plan_search(model, checker, so);
+  a.candidates += r.nodes;
+  a.status = r.status;
+  a.codes = r.codes;
+  a.by_fallback = true;
+  return a;
+}
+
 // The decomposition with one part instance turned by a symmetry S of its box (its cage stays
 // where it is), and that part's half joints recomputed: breaking the orientation association.
 Decomposition flip_instance(const Decomposition& d, std::uint32_t design, std::uint32_t cage, const Rotation& s) {
@@ -294,14 +321,11 @@ Decomposition flip_instance(const Decomposition& d, std::uint32_t design, std::u
   return out;
 }
 
-std::vector<Rotation> box_symmetries(const Vec3i& size) {
-  std::vector<Rotation> out;
-  for (const Rotation& s : Rotation::all()) {
-    if (s == Rotation()) continue;
-    const Vec3i m = s.apply(size);
-    if (Vec3i{std::abs(m.x), std::abs(m.y), std::abs(m.z)} == size) out.push_back(s);
-  }
-  return out;
+// The symmetries of a part's box other than the identity (the model lists the identity first):
+// the turns that keep the part in its cage, i.e. the ways to break its association.
+std::vector<Rotation> flips_of(const PlanningProblem& p, PartId part) {
+  const std::vector<Rotation>& all = p.model.parts[part.value].symmetries;
+  return all.empty() ? std::vector<Rotation>{} : std::vector<Rotation>(all.begin() + 1, all.end());
 }
 
 }  // namespace
@@ -370,7 +394,7 @@ std::shared_ptr<const PlanningProblem> repair_infeasible(const CoConstruction& s
     std::shared_ptr<const PlanningProblem> best;
     for (const auto& [design, cage] : candidates) {
       const PartId part = p->decomposition.designs[design].cages[cage].part;
-      for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
+      for (const Rotation& sym : flips_of(*p, part)) {
         auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
         if (!best || infeasible_count(q->model) < infeasible_count(best->model) ||
             (infeasible_count(q->model) == infeasible_count(best->model) &&
@@ -418,7 +442,7 @@ std::shared_ptr<const PlanningProblem> best_association_break(
   for (const auto& [design, cage] : where) {
     const PartId part = p->decomposition.designs[design].cages[cage].part;
     if (instances[part.value] < 2) continue;
-    for (const Rotation& sym : box_symmetries(p->decomposition.parts[part.value].size)) {
+    for (const Rotation& sym : flips_of(*p, part)) {
       Decomposition q = flip_instance(p->decomposition, design, cage, sym);
       const JointGraphModel m = build_joint_graph(q, p->catalog);
       if (!best || better(m.search, m.half_joints.size(), best->search, best->half_joints))
@@ -456,7 +480,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
     std::string last;
     for (;;) {
       TreePlanner planner(*current, *current->checker, options_, deadline);
-      Attempt a = planner.run();
+      Attempt a = tree_then_decisive(planner, current->model, *current->checker, deadline, options_.fallback_nodes);
       out.stats.candidates += a.candidates;
       out.stats.backtracks += a.backtracks;
       if (a.status == PlanSearchStatus::Found) {
@@ -470,42 +494,16 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
                              {"backtracks", static_cast<double>(a.backtracks)},
                              {"nodes_without_lig", static_cast<double>(a.without_lig)},
                              {"decomposition_rank", static_cast<double>(rank)},
-                             {"association_breaks", static_cast<double>(breaks)},
-                             {"seconds_to_first_plan", since(start)}};
+                             {"association_breaks", static_cast<double>(breaks)}};
+        if (a.by_fallback) out.stats.figures.push_back({"found_by_fallback", 1.0});
+        out.stats.figures.push_back({"seconds_to_first_plan", since(start)});
         ctx.info("co_construction: " + std::to_string(planner.substructures().size()) + " substructures, " +
                  std::to_string(planner.forest().nodes.size()) + " tree nodes, " + std::to_string(a.candidates) +
-                 " candidates, " + std::to_string(a.backtracks) + " backtracks, decomposition " + std::to_string(rank) +
-                 ", " + std::to_string(breaks) + " association breaks, first plan after " +
+                 " candidates, " + std::to_string(a.backtracks) + " backtracks" +
+                 (a.by_fallback ? " (found by the decisive order past the tree's budget)" : "") + ", decomposition " +
+                 std::to_string(rank) + ", " + std::to_string(breaks) + " association breaks, first plan after " +
                  std::to_string(since(start)) + " s");
         break;
-      }
-      if (a.status == PlanSearchStatus::Budget && Clock::now() < deadline) {
-        // The tree's order is stuck in a large subtree: the decisive order, exhaustively, with
-        // the time left (complete, so an unsuccessful end is still a proof).
-        PlanSearchOptions so;
-        so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
-        so.max_nodes = options_.fallback_nodes;
-        const PlanSearchResult r = exhaustive_plan_search(current->model, *current->checker, so);
-        out.stats.candidates += r.nodes;
-        if (r.status == PlanSearchStatus::Found) {
-          out.codes = r.codes;
-          out.problem = current;
-          out.tree = planner.tree();
-          out.stats.association_breaks = breaks;
-          out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
-                               {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
-                               {"candidates", static_cast<double>(a.candidates + r.nodes)},
-                               {"backtracks", static_cast<double>(a.backtracks)},
-                               {"nodes_without_lig", static_cast<double>(a.without_lig)},
-                               {"decomposition_rank", static_cast<double>(rank)},
-                               {"association_breaks", static_cast<double>(breaks)},
-                               {"found_by_fallback", 1.0},
-                               {"seconds_to_first_plan", since(start)}};
-          ctx.info("co_construction: tree order over its candidate budget; the decisive order found a plan after " +
-                   std::to_string(r.nodes) + " nodes, " + std::to_string(since(start)) + " s");
-          break;
-        }
-        a.status = r.status;
       }
       if (a.status == PlanSearchStatus::Budget) {
         // Not proven impossible, only slow: a break of the association may still open an
@@ -572,18 +570,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
       CoConstruction::Options complete = options_;
       complete.strict_lig = false;
       TreePlanner planner(solved, tighter, complete, key_deadline);
-      Attempt r = planner.run();
-      if (r.status == PlanSearchStatus::Budget && Clock::now() < key_deadline) {
-        // As for the first plan: past the tree order's budget, the decisive order, exhaustively,
-        // with the time left (a proof when it ends).
-        PlanSearchOptions so;
-        so.seconds = std::max(0.001, std::chrono::duration<double>(key_deadline - Clock::now()).count());
-        so.max_nodes = options_.key_search_nodes;
-        const PlanSearchResult e = exhaustive_plan_search(solved.model, tighter, so);
-        r.candidates += e.nodes;
-        r.status = e.status;
-        r.codes = e.codes;
-      }
+      const Attempt r = tree_then_decisive(planner, solved.model, tighter, key_deadline, options_.key_search_nodes);
       out.stats.candidates += r.candidates;
       if (r.status == PlanSearchStatus::Found) {
         out.codes = r.codes;
@@ -623,9 +610,9 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
     for (const JointSubgraph& sub : solved.model.subgraphs) {
       if (sub.solutions.size() < 2 || tried >= options_.tidy_candidates) continue;
       const std::vector<DirectionCode> keep = codes;
-      for (const auto& solution : sub.solutions) {
+      for (std::size_t sol = 0; sol < sub.solutions.size(); ++sol) {
         if (tried >= options_.tidy_candidates) break;
-        for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes[sub.half_joints[t].value] = code_of(solution[t]);
+        assign_solution(sub, sol, codes);
         if (codes == keep) continue;
         ++tried;
         if (solved.checker->check(codes) != PlanVerdict::Valid || largest_keys(codes) > most) {

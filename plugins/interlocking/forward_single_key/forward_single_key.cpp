@@ -52,13 +52,8 @@ class Forward {
   bool assigned(std::size_t sg) const {
     return codes_[p_.model.subgraphs[sg].half_joints.front().value] != kUnassigned;
   }
-  void assign(std::size_t sg, std::size_t s) {
-    const JointSubgraph& sub = p_.model.subgraphs[sg];
-    for (std::size_t t = 0; t < sub.half_joints.size(); ++t) codes_[sub.half_joints[t].value] = code_of(sub.solutions[s][t]);
-  }
-  void unassign(std::size_t sg) {
-    for (const HalfJointId h : p_.model.subgraphs[sg].half_joints) codes_[h.value] = kUnassigned;
-  }
+  void assign(std::size_t sg, std::size_t s) { assign_solution(p_.model.subgraphs[sg], s, codes_); }
+  void unassign(std::size_t sg) { clear_solution(p_.model.subgraphs[sg], codes_); }
 
   // Adds cycle c to `built` with joints that keep `key` the union's only key, then goes on.
   bool extend(std::vector<CageId>& built, std::size_t c, CageId key) {

@@ -49,6 +49,13 @@ inline constexpr DirectionCode kUnassigned = -1;
 /// The code of d.
 inline DirectionCode code_of(Direction d) { return static_cast<DirectionCode>(index(d)); }
 
+/// Writes solution `solution` (an index into sub.solutions) of subgraph `sub` into `plan`, one
+/// code per half joint of the subgraph.
+void assign_solution(const JointSubgraph& sub, std::size_t solution, std::span<DirectionCode> plan);
+
+/// Sets the codes of `sub`'s half joints in `plan` back to kUnassigned.
+void clear_solution(const JointSubgraph& sub, std::span<DirectionCode> plan);
+
 /// The verdict on one plan (or one design of it), in the order the checks run.
 enum class PlanVerdict : std::uint8_t {
   Valid,            ///< every check passed

@@ -83,6 +83,27 @@ void closure_within(const BlockingGraphs& g, Direction d, std::size_t start, con
 
 }  // namespace
 
+std::vector<RemovalStep> removal_steps(const DisassemblyPlan& plan, std::size_t part_count) {
+  std::vector<RemovalStep> steps;
+  std::vector<int> cluster(part_count, 0);
+  int clusters = 1;
+  for (const DisassemblyMove& m : plan.moves) {
+    if (m.parts.empty() || m.distance) continue;
+    if (std::any_of(m.parts.begin(), m.parts.end(), [&](std::size_t i) { return i >= part_count; })) continue;
+    RemovalStep step;
+    step.move = &m;
+    step.moving.assign(part_count, 0);
+    for (const std::size_t i : m.parts) step.moving[i] = 1;
+    const int from = cluster[m.parts[0]];
+    for (std::size_t i = 0; i < part_count; ++i)
+      if (!step.moving[i] && cluster[i] == from) step.staying.push_back(i);
+    for (const std::size_t i : m.parts) cluster[i] = clusters;
+    ++clusters;
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
 DisassemblyPlan plan_disassembly(const Assembly& assembly) {
   DisassemblyPlan plan;
   const std::size_t n = assembly.parts.size();

@@ -440,20 +440,12 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         }
       added[h.value] = std::move(next);
     };
-    std::vector<int> cluster(n, 0);
-    int clusters = 1;
-    for (const DisassemblyMove& m : plan.designs[di].disassembly.moves) {
-      if (m.parts.empty() || m.distance) continue;
-      bool valid = true;
-      for (const std::size_t i : m.parts) valid = valid && i < n;
-      if (!valid) continue;
-      const int cl = cluster[m.parts[0]];
-      std::vector<char> moving(n, 0);
-      for (const std::size_t i : m.parts) moving[i] = 1;
+    for (const RemovalStep& step : removal_steps(plan.designs[di].disassembly, n)) {
+      const DisassemblyMove& m = *step.move;
       for (const std::size_t g : m.parts) {
         if (dd.cages[g].part.value >= halves_of.size()) continue;
-        for (std::size_t st = 0; st < n; ++st) {
-          if (moving[st] || cluster[st] != cl || dd.cages[st].part.value >= halves_of.size()) continue;
+        for (const std::size_t st : step.staying) {
+          if (dd.cages[st].part.value >= halves_of.size()) continue;
           // A leaving tenon that would run into a staying part it is not in: a channel there
           // would cut that part through (and may open the mortises that hold it), so the
           // tenon gives way instead.
@@ -483,8 +475,6 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
             }
         }
       }
-      for (const std::size_t i : m.parts) cluster[i] = clusters;
-      ++clusters;
     }
   }
   // Across designs too: a partner is one board, so the pocket it gets for a tenon in one
@@ -624,18 +614,9 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       const HalfJointId any = halves_of[dd.cages[into].part.value].empty() ? HalfJointId{} : halves_of[dd.cages[into].part.value].front();
       cutters[dd.cages[into].part.value].add(any, CutterOp::Remove, dd.cages[into].pose.inverse().apply(pocket), role);
     };
-    std::vector<int> cluster(n, 0);
-    int clusters = 1;
-    for (const DisassemblyMove& m : plan.designs[di].disassembly.moves) {
-      if (m.parts.empty() || m.distance) continue;
-      bool valid = true;
-      for (const std::size_t i : m.parts) valid = valid && i < n;
-      if (!valid) continue;
-      const int cl = cluster[m.parts[0]];
-      std::vector<char> moving(n, 0);
-      for (const std::size_t i : m.parts) moving[i] = 1;
-      for (std::size_t s = 0; s < n; ++s) {
-        if (moving[s] || cluster[s] != cl) continue;
+    for (const RemovalStep& step : removal_steps(plan.designs[di].disassembly, n)) {
+      const DisassemblyMove& m = *step.move;
+      for (const std::size_t s : step.staying) {
         for (const std::size_t g : m.parts) {
           // A staying tenon, met by a leaving part: relative to it, the tenon moves the other way.
           for (const auto& [b, role] : world[s]) {
@@ -649,8 +630,6 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
           for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
         }
       }
-      for (const std::size_t i : m.parts) cluster[i] = clusters;
-      ++clusters;
     }
   }
   return cutters;

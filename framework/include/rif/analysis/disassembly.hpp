@@ -48,6 +48,22 @@ struct DisassemblyPlan {
   std::vector<std::size_t> stuck_parts;
 };
 
+/// One removal to infinity of a plan, with the parts it leaves behind.
+struct RemovalStep {
+  /// The move (in the plan it came from).
+  const DisassemblyMove* move = nullptr;
+  /// Per part: 1 when it moves in this step.
+  std::vector<char> moving;
+  /// The parts that stay behind and could be in the way: those still together with the moving
+  /// group when it leaves (a group taken out earlier is a cluster of its own, so only its own
+  /// members can be in the way of the moves that take it apart), in increasing order.
+  std::vector<std::size_t> staying;
+};
+
+/// The removals to infinity of `plan` over `part_count` parts, in order; partial moves
+/// (distance set) and moves naming a part index out of range are skipped.
+std::vector<RemovalStep> removal_steps(const DisassemblyPlan& plan, std::size_t part_count);
+
 /// Straight-line removal to infinity for a joint-level assembly. A group that leaves whole must
 /// come apart as well: its own moves follow once the rest is apart (relative to the group).
 DisassemblyPlan plan_disassembly(const Assembly& assembly);

@@ -21,7 +21,6 @@ using plugins::exporters::csv_field;
 using plugins::exporters::cutlist_csv;
 using plugins::exporters::CutlistExporter;
 using plugins::exporters::joints_csv;
-using plugins::exporters::pieces_needed;
 
 const JointPlan& fixture_plan() {
   static const JointPlan plan = fab_test::plan_for(fab_test::leg_board_feet());
@@ -49,8 +48,8 @@ TEST(Cutlist, OneRowPerPartWithQuantitiesAndSortedExtents) {
   EXPECT_EQ(rows[1], (std::vector<std::string>{"P1", "1", "100", "20", "20", "plywood", "tee;pair"}));
   EXPECT_EQ(rows[2], (std::vector<std::string>{"P2", "1", "200", "20", "20", "plywood", "tee;pair"}));
   EXPECT_EQ(rows[3], (std::vector<std::string>{"P3", "2", "100", "20", "20", "plywood", "tee;pair"}));
-  EXPECT_EQ(pieces_needed(plan, PartId(2)), 2u);
-  EXPECT_EQ(pieces_needed(plan, PartId(0)), 1u);
+  EXPECT_EQ(copies_needed(plan.decomposition, PartId(2)), 2u);
+  EXPECT_EQ(copies_needed(plan.decomposition, PartId(0)), 1u);
 }
 
 TEST(Cutlist, ExtentsAreSortedAndExactInMillimetres) {

@@ -297,4 +297,14 @@ std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, 
   return out;
 }
 
+std::size_t copies_needed(const Decomposition& d, PartId part) {
+  std::size_t most = 0;
+  for (const DecomposedDesign& design : d.designs) {
+    const auto n = static_cast<std::size_t>(std::count_if(design.cages.begin(), design.cages.end(),
+                                                          [&](const DecomposedCage& c) { return c.part == part; }));
+    most = std::max(most, n);
+  }
+  return most;
+}
+
 }  // namespace rif

@@ -67,22 +67,12 @@ std::string csv_field(std::string_view text) {
   return out + "\"";
 }
 
-std::size_t pieces_needed(const JointPlan& plan, PartId part) {
-  std::size_t most = 0;
-  for (const DecomposedDesign& d : plan.decomposition.designs) {
-    const auto n = static_cast<std::size_t>(
-        std::count_if(d.cages.begin(), d.cages.end(), [&](const DecomposedCage& c) { return c.part == part; }));
-    most = std::max(most, n);
-  }
-  return most;
-}
-
 std::string cutlist_csv(const JointPlan& plan, const std::string& material) {
   std::string out = row({"id", "qty", "length_mm", "width_mm", "thickness_mm", "material", "designs"});
   for (const DecompositionPart& p : plan.decomposition.parts) {
     std::array<Length, 3> e{p.size.x, p.size.y, p.size.z};
     std::sort(e.begin(), e.end(), std::greater<>());
-    out += row({p.name, std::to_string(pieces_needed(plan, p.id)), format_mm(e[0]), format_mm(e[1]), format_mm(e[2]),
+    out += row({p.name, std::to_string(copies_needed(plan.decomposition, p.id)), format_mm(e[0]), format_mm(e[1]), format_mm(e[2]),
                 material, join(designs_using(plan, p.id))});
   }
   return out;

@@ -69,10 +69,6 @@ class CutlistExporter : public pipeline::Stage {
 /// LF, else enclosed in double quotes with every inner double quote doubled.
 std::string csv_field(std::string_view text);
 
-/// How many pieces of `part` the set needs: the largest number of cages filled by it in any
-/// one design (0 when no design uses it).
-std::size_t pieces_needed(const JointPlan& plan, PartId part);
-
 /// The text of `fabrication/cutlist.csv` (header row first, one row per part in PartId order).
 std::string cutlist_csv(const JointPlan& plan, const std::string& material);
 

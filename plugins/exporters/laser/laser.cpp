@@ -154,16 +154,6 @@ std::string piece_paths(const Piece& piece, const std::string& id, const Placeme
   return out + "  </g>\n";
 }
 
-std::size_t copies_needed(const JointPlan& plan, PartId part) {
-  std::size_t most = 0;
-  for (const DecomposedDesign& d : plan.decomposition.designs) {
-    const auto n = static_cast<std::size_t>(
-        std::count_if(d.cages.begin(), d.cages.end(), [&](const DecomposedCage& c) { return c.part == part; }));
-    most = std::max(most, n);
-  }
-  return most;
-}
-
 }  // namespace
 
 std::vector<OutlineLoop> union_outline(std::span<const Rect2> rects) {
@@ -497,7 +487,7 @@ void LaserExporter::run(pipeline::Context& ctx) {
     }
     const PartLayers layers = slice_part(part.name, part.size, *solid, sheet, tolerance);
     for (const std::string& w : layers.warnings) ctx.warn("exporters.laser: " + w);
-    const std::size_t copies = copies_needed(plan, part.id);
+    const std::size_t copies = copies_needed(plan.decomposition, part.id);
     for (std::size_t k = 0; k < layers.layers.size(); ++k) {
       const PartLayers::Layer& layer = layers.layers[k];
       Piece piece;

@@ -337,6 +337,10 @@ double relative_change(const Box& box, const Box& reference);
 /// Each problem is a sentence naming the design and cages.
 std::vector<std::string> check_decomposition(const Decomposition& d, const CageSet& input, double alpha);
 
+/// How many pieces of `part` must be made: the most cages any one design fills with it (a
+/// design standing alone uses that many at once).
+std::size_t copies_needed(const Decomposition& d, PartId part);
+
 /// The merged joint locations of every part given the cages' poses (the "simplify connections"
 /// post-processing step): each face contact of a cage becomes a connection on its part's face
 /// (local frame); connections of different designs on the same face whose patches overlap by at

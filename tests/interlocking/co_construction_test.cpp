@@ -17,6 +17,7 @@
 #include "rif/config/constraints.hpp"
 #include "rif/model/build_solids.hpp"
 #include "rif/model/joint_plan.hpp"
+#include "rif/model/plan_geometry.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/pipeline/stage.hpp"
 #include "support/experiments.hpp"
@@ -104,6 +105,9 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
     // The analyzer, from the half joints' directions: Eq. 3 at every joint, the catalog's
     // geometry, 1 to 3 keys, interlocking, straight-line disassembly.
     for (const std::string& p : judge_joint_plan(plan, 3)) ADD_FAILURE() << name << ": " << p;
+    // And its part solids hold as planned (the test `rif verify` makes of the written output).
+    const auto geometry = plan_geometry_problem(plan, test::default_catalog().entries);
+    EXPECT_FALSE(geometry.has_value()) << name << ": " << geometry.value_or("");
     // Functional stability, from the config's rules: no joint leaves a part free along a
     // forbidden direction, and (keys_stay_put) no key can move alone along -z.
     config::Diagnostics diags;

@@ -635,7 +635,7 @@ TEST(RandomTrialsStage, OptionsAreCheckedAndListed) {
     EXPECT_EQ(p->kind, PluginKind::Interlocking);
     std::vector<std::string> names;
     for (const config::OptionDoc& o : p->options) names.push_back(o.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"max_keys", "joints", "trials", "stop_at_first_valid", "time_budget"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"max_keys", "joints", "geometry_check", "trials", "stop_at_first_valid", "time_budget"}));
     config::Diagnostics diags;
     EXPECT_EQ(p->create(YAML::Load("{ trials: 0 }"), "x.yaml", "pipeline[2]", diags), nullptr);
     EXPECT_EQ(diags.size(), 1u);

@@ -522,23 +522,7 @@ struct JsonIn {
   }
 };
 
-struct ClaimedStep {
-  std::vector<std::size_t> parts;
-  Direction direction = Direction::PosZ;
-  std::optional<Length> distance;
-};
-
-struct ClaimedDesign {
-  std::string name;
-  std::vector<Placed> placed;
-  std::vector<std::size_t> keys;
-  std::vector<std::string> key_names;
-  bool interlocking = true;
-  bool has_steps = false;
-  std::vector<ClaimedStep> steps;
-};
-
-std::size_t resolve_placement(const JsonIn& in, const json& ref, const std::vector<Placed>& placed,
+std::size_t resolve_placement(const JsonIn& in, const json& ref, const std::vector<GeometricPlacement>& placed,
                               const std::string& path) {
   if (ref.is_number_integer()) {
     const long long i = ref.get<long long>();
@@ -552,7 +536,7 @@ std::size_t resolve_placement(const JsonIn& in, const json& ref, const std::vect
   for (std::size_t i = 0; i < placed.size(); ++i)
     if (placed[i].label == name) return i;
   std::vector<std::string> labels;
-  for (const Placed& p : placed) labels.push_back(p.label);
+  for (const GeometricPlacement& p : placed) labels.push_back(p.label);
   in.fail(path, "'" + name + "' is not placed in this design (placements: " + list_text(labels) + ")");
 }
 
@@ -656,11 +640,7 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
   const auto t0 = std::chrono::steady_clock::now();
   if (!std::isfinite(options.clearance_mm) || options.clearance_mm < 0 || options.clearance_mm > kMaxCoordinateMm)
     throw GeometricInputError(out_dir, "the clearance must be a finite length >= 0 mm");
-  GeometricReport report;
-  report.out_dir = out_dir;
-  report.delta = blocking_delta(options);
-  report.tolerance = std::max<Length>(options.tolerance, 0);
-  const Length tol = report.tolerance;
+  GeometricInput input;
 
   const std::string result_path = (fs::path(out_dir) / "result.json").string();
   const JsonIn in{result_path};
@@ -678,8 +658,8 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
     const fs::path file = fs::path(mesh).is_absolute() ? fs::path(mesh) : fs::path(out_dir) / mesh;
     p.solid = read_stl_solid(file.string());
     p.ok = p.solid.volume_matches && (!options.require_closed_meshes || p.solid.closed);
-    part_index[id] = report.parts.size();
-    report.parts.push_back(std::move(p));
+    part_index[id] = input.parts.size();
+    input.parts.push_back(std::move(p));
   };
   if (doc.contains("parts")) {
     const json& parts = doc["parts"];
@@ -703,12 +683,11 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
   if (!doc.contains("designs") || !doc["designs"].is_array() || doc["designs"].empty())
     in.fail("designs", "expected a non-empty list of designs");
   const json& designs = doc["designs"];
-  std::vector<ClaimedDesign> claimed;
   for (std::size_t di = 0; di < designs.size(); ++di) {
     const json& d = designs[di];
     const std::string at = "designs[" + std::to_string(di) + "]";
     if (!d.is_object()) in.fail(at, "expected an object");
-    ClaimedDesign cd;
+    GeometricDesign cd;
     cd.name =
         d.contains("name") && d["name"].is_string() ? d["name"].get<std::string>() : "design" + std::to_string(di);
     if (!d.contains("placements") || !d["placements"].is_array() || d["placements"].empty())
@@ -748,7 +727,8 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
       if (!p.contains("translation") || !p["translation"].is_array() || p["translation"].size() != 3)
         in.fail(pat + ".translation", "expected [x, y, z] (mm)");
       for (int a = 0; a < 3; ++a) pose.translation[a] = in.mm(p["translation"][a], pat + ".translation");
-      Placed placed;
+      GeometricPlacement placed;
+      placed.pose = pose;
       const int n = ++seen[id];
       placed.label = n == 1 ? id : id + "#" + std::to_string(n);
       if (p.contains("instance")) {
@@ -760,21 +740,17 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
         else
           in.fail(pat + ".instance", "expected a name or a positive instance number");
       }
-      for (const Placed& other : cd.placed)
+      for (const GeometricPlacement& other : cd.placements)
         if (other.label == placed.label) in.fail(pat, "two placements are both named '" + placed.label + "'");
       placed.part = part_index.at(id);
-      for (const Box& b : report.parts[placed.part].solid.boxes) placed.boxes.push_back(pose.apply(b));
-      placed.bounds = bounds_of(placed.boxes);
-      cd.placed.push_back(std::move(placed));
+      cd.placements.push_back(std::move(placed));
     }
     if (d.contains("keys")) {
       if (!d["keys"].is_array()) in.fail(at + ".keys", "expected a list");
       for (std::size_t k = 0; k < d["keys"].size(); ++k) {
-        const std::size_t i = resolve_placement(in, d["keys"][k], cd.placed, at + ".keys[" + std::to_string(k) + "]");
-        if (std::find(cd.keys.begin(), cd.keys.end(), i) == cd.keys.end()) {
-          cd.keys.push_back(i);
-          cd.key_names.push_back(cd.placed[i].label);
-        }
+        const std::size_t i =
+            resolve_placement(in, d["keys"][k], cd.placements, at + ".keys[" + std::to_string(k) + "]");
+        if (std::find(cd.keys.begin(), cd.keys.end(), i) == cd.keys.end()) cd.keys.push_back(i);
       }
     }
     if (d.contains("interlocking")) {
@@ -797,10 +773,10 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
         const std::string spat = sat + "[" + std::to_string(s) + "]";
         if (!st.is_object() || !st.contains("parts") || !st["parts"].is_array() || st["parts"].empty())
           in.fail(spat, "expected { \"parts\": [...], \"direction\": \"+z\" } with at least one part");
-        ClaimedStep cs;
+        GeometricStep cs;
         for (std::size_t k = 0; k < st["parts"].size(); ++k) {
           const std::size_t i =
-              resolve_placement(in, st["parts"][k], cd.placed, spat + ".parts[" + std::to_string(k) + "]");
+              resolve_placement(in, st["parts"][k], cd.placements, spat + ".parts[" + std::to_string(k) + "]");
           if (std::find(cs.parts.begin(), cs.parts.end(), i) == cs.parts.end()) cs.parts.push_back(i);
         }
         if (!st.contains("direction") || !st["direction"].is_string())
@@ -816,15 +792,48 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
         cd.steps.push_back(std::move(cs));
       }
     }
-    claimed.push_back(std::move(cd));
+    input.designs.push_back(std::move(cd));
   }
+  GeometricReport report = check_geometry(input, options);
+  report.out_dir = out_dir;
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+GeometricReport check_geometry(const GeometricInput& input, const GeometricCheckOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!std::isfinite(options.clearance_mm) || options.clearance_mm < 0 || options.clearance_mm > kMaxCoordinateMm)
+    throw GeometricInputError("(solids)", "the clearance must be a finite length >= 0 mm");
+  GeometricReport report;
+  report.delta = blocking_delta(options);
+  report.tolerance = std::max<Length>(options.tolerance, 0);
+  const Length tol = report.tolerance;
+  report.parts = input.parts;
 
   // The checks.
-  for (const ClaimedDesign& cd : claimed) {
+  for (const GeometricDesign& cd : input.designs) {
     DesignGeometricReport dr;
     dr.name = cd.name;
-    const std::vector<Placed>& placed = cd.placed;
+    std::vector<Placed> placed;
+    for (const GeometricPlacement& gp : cd.placements) {
+      if (gp.part >= report.parts.size())
+        throw GeometricInputError("(solids)", "design " + cd.name + ": placement " + gp.label + " names no part");
+      Placed pl;
+      pl.label = gp.label;
+      pl.part = gp.part;
+      for (const Box& b : report.parts[gp.part].solid.boxes) pl.boxes.push_back(gp.pose.apply(b));
+      pl.bounds = bounds_of(pl.boxes);
+      placed.push_back(std::move(pl));
+    }
     const std::size_t n = placed.size();
+    const auto index_ok = [&](std::size_t i) {
+      if (i >= n) throw GeometricInputError("(solids)", "design " + cd.name + ": a key or step names no placement");
+    };
+    for (const std::size_t k : cd.keys) index_ok(k);
+    for (const GeometricStep& st : cd.steps) {
+      if (st.parts.empty()) throw GeometricInputError("(solids)", "design " + cd.name + ": a step moves nothing");
+      for (const std::size_t i : st.parts) index_ok(i);
+    }
     for (const Placed& p : placed) dr.placements.push_back(p.label);
     bool meshes_ok = true;
     for (const Placed& p : placed) {
@@ -881,7 +890,7 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
         dr.key_directions.push_back(free);
       }
     }
-    dr.keys_claimed = cd.key_names;
+    for (const std::size_t k : cd.keys) dr.keys_claimed.push_back(placed[k].label);
     for (const std::size_t k : cd.keys) is_claimed[k] = 1;
     dr.keys_match = is_key == is_claimed;
     const auto failure_found = interlocking_failure(adj, is_key, placed);
@@ -925,7 +934,7 @@ GeometricReport check_output_dir(const std::string& out_dir, const GeometricChec
     bool steps_ok = true;
     dr.steps_total = cd.steps.size();
     for (std::size_t s = 0; s < cd.steps.size() && steps_ok; ++s) {
-      const ClaimedStep& cs = cd.steps[s];
+      const GeometricStep& cs = cd.steps[s];
       StepReport sr;
       sr.direction = cs.direction;
       sr.distance = cs.distance;

@@ -86,7 +86,8 @@ struct Search {
   }
 
   bool valid() const {
-    if (options.designs.empty()) return checker.check(codes) == PlanVerdict::Valid;
+    if (options.designs.empty())
+      return checker.check(codes) == PlanVerdict::Valid && (!options.accept || options.accept(codes));
     for (const std::size_t di : options.designs)
       if (checker.check_design(di, codes).verdict != PlanVerdict::Valid) return false;
     return true;

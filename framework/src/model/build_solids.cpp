@@ -675,8 +675,8 @@ void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids,
     for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.at(c.part.value), c.pose));
     for (std::size_t a = 0; a < placed.size(); ++a)
       for (std::size_t b = a + 1; b < placed.size(); ++b) {
+        if (!interiors_meet(placed[a], placed[b])) continue;
         const Int128 v = overlap_volume(placed[a], placed[b]);
-        if (v <= 0) continue;
         ++report.designs[di].collisions;
         if (warnings != nullptr)
           warnings->push_back("design '" + dd.design + "': " + instance_name(plan, di, a) + " and " +
@@ -696,16 +696,15 @@ std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& s
   std::size_t lost = 0;
   for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
+    // Each cage's solid placed once: this runs for every choice build_part_solids weighs.
+    std::vector<BoxSolid> placed;
+    placed.reserve(dd.cages.size());
+    for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.at(c.part.value), c.pose));
     for (const PlannedJoint& j : plan.designs[di].joints) {
-      const DecomposedCage& ca = dd.cages.at(j.cage_a.value);
-      const DecomposedCage& cb = dd.cages.at(j.cage_b.value);
-      const BoxSolid pb = transformed(solids.at(cb.part.value), cb.pose);
       for (int dir = 0; dir < 6; ++dir) {
         const Direction w = Direction(dir);
         if (w == j.free_of_a) continue;
-        Transform t = ca.pose;
-        t.translation[axis(w)] += sign(w) * delta;
-        if (overlap_volume(transformed(solids.at(ca.part.value), t), pb) <= 0) ++lost;
+        if (!interiors_meet(placed.at(j.cage_a.value), placed.at(j.cage_b.value), unit(w) * delta)) ++lost;
       }
     }
   }

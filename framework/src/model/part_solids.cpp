@@ -130,6 +130,16 @@ Int128 overlap_volume(const BoxSolid& a, const BoxSolid& b) {
   return v;
 }
 
+bool interiors_meet(const BoxSolid& a, const BoxSolid& b, const Vec3i& shift) {
+  if (a.boxes.empty() || b.boxes.empty() || !a.bounds().translated(shift).overlaps_interior(b.bounds())) return false;
+  for (const Box& x : a.boxes) {
+    const Box xs = x.translated(shift);
+    for (const Box& y : b.boxes)
+      if (xs.overlaps_interior(y)) return true;
+  }
+  return false;
+}
+
 BoxSolid transformed(const BoxSolid& solid, const Transform& t) {
   BoxSolid out;
   out.boxes.reserve(solid.boxes.size());

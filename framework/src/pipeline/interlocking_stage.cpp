@@ -3,6 +3,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "rif/model/plan_geometry.hpp"
 #include "rif/plugin/registry.hpp"
 
 namespace rif::pipeline {
@@ -20,8 +21,35 @@ std::vector<std::vector<std::uint8_t>> forbidden_masks(const Decomposition& d, c
   return out;
 }
 
-InterlockingStage::InterlockingStage(std::string full_name, std::size_t max_keys, std::vector<std::string> joints)
-    : full_name_(std::move(full_name)), max_keys_(max_keys), joint_names_(std::move(joints)) {}
+std::optional<std::string> PlanningProblem::geometry_problem(std::span<const DirectionCode> codes) const {
+  if (!geometry) return std::nullopt;
+  return plan_geometry_problem(make_joint_plan(decomposition, model, codes, catalog), catalog, *geometry);
+}
+
+namespace {
+
+// The solids the plan will get: those of the pipeline's exporters.meshes stage, whose options
+// were checked by its schema when the pipeline was built (so only their presence is tested
+// here); its defaults, which are SolidOptions', when it gives none or is not in the pipeline.
+SolidOptions exported_solid_options(const config::ExperimentConfig& config) {
+  SolidOptions so;
+  for (const config::StageSpec& spec : config.pipeline) {
+    if (spec.type != "exporters.meshes" || !spec.options || !spec.options.IsMap()) continue;
+    if (const YAML::Node c = spec.options["clearance"]) so.clearance = c.as<double>();
+    if (const YAML::Node s = spec.options["swap_ground_tenons"]) so.swap_ground_tenons = s.as<bool>();
+    break;
+  }
+  return so;
+}
+
+}  // namespace
+
+InterlockingStage::InterlockingStage(std::string full_name, std::size_t max_keys, std::vector<std::string> joints,
+                                     bool geometry_check)
+    : full_name_(std::move(full_name)),
+      max_keys_(max_keys),
+      joint_names_(std::move(joints)),
+      geometry_check_(geometry_check) {}
 
 std::vector<std::string> InterlockingStage::needs() const { return {Decomposition::kArtifact}; }
 std::vector<std::string> InterlockingStage::provides() const { return {JointPlan::kArtifact}; }
@@ -56,6 +84,7 @@ std::shared_ptr<const PlanningProblem> InterlockingStage::make_problem(const Dec
   p->stability = stability_;
   p->max_keys = max_keys_;
   p->decomposition_rank = rank;
+  if (geometry_check_) p->geometry = solid_options_;
   PlanCheckOptions o;
   o.max_keys = max_keys_;
   o.forbidden = forbidden_masks(p->decomposition, stability_);
@@ -84,6 +113,7 @@ void InterlockingStage::run(Context& ctx) {
     stability_ = config::load_functional_stability(ctx.config(), diags);
     diags.throw_if_any();
   }
+  solid_options_ = exported_solid_options(ctx.config());
 
   const Decomposition& d = ctx.get<Decomposition>();
   PlanOutcome outcome = plan(make_problem(d, 0), ctx);
@@ -111,6 +141,11 @@ void InterlockingStage::run(Context& ctx) {
     for (const std::string& s : problems) msg << "\n  " << s;
     throw std::logic_error(msg.str());
   }
+  // So do the part solids: a plan whose solids would fail `rif verify` is not a plan.
+  if (geometry_check_ && !outcome.geometry_checked)
+    if (const auto why = plan_geometry_problem(plan, p.catalog, solid_options_))
+      throw NoSolutionError(full_name_ + ": the plan found is valid for the joint model, but its part solids fail the "
+                                         "geometric check: " + *why);
   for (const DesignPlan& dp : plan.designs) {
     std::string keys;
     for (const CageId k : dp.keys) keys += (keys.empty() ? "" : ", ") + dp.assembly.parts[k.value].name;

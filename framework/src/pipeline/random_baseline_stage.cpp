@@ -39,7 +39,7 @@ const config::Schema<RandomBaselineOptions>& random_baseline_schema(BaselineMode
 }
 
 RandomBaselineStage::RandomBaselineStage(BaselineMode mode, std::string full_name, Options options)
-    : InterlockingStage(std::move(full_name), options.max_keys, options.joints),
+    : InterlockingStage(std::move(full_name), options.max_keys, options.joints, options.geometry_check),
       mode_(mode),
       options_(std::move(options)) {}
 

@@ -14,12 +14,55 @@
 
 namespace rif::plugins::interlocking {
 
-namespace {
-
 using Clock = std::chrono::steady_clock;
 using pipeline::PlanningProblem;
 
+namespace {
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+// The geometric acceptance test of complete plans (Options::geometry_check) with its tally over
+// the whole planning. Each search takes its `accept` from here; a search in which the test
+// rejects `limit` plans is cut short (counted as out of budget, not as a proof), since every
+// test builds all the part solids.
+struct GeometryGate {
+  // Off: searches take plans by the joint model alone.
+  bool enabled = false;
+  std::size_t limit = 32;
+  std::size_t tested = 0;
+  std::size_t rejected = 0;
+  double seconds = 0.0;
+  std::string last_problem;
+  std::size_t rejected_in_search = 0;
+  bool capped = false;
+
+  void start_search() {
+    rejected_in_search = 0;
+    capped = false;
+  }
+  // The acceptance for searches on `p`; empty when the problem has no geometric test.
+  std::function<bool(std::span<const DirectionCode>)> accept_for(const PlanningProblem& p) {
+    if (!enabled || !p.geometry) return {};
+    return [this, &p](std::span<const DirectionCode> codes) {
+      if (capped) return false;
+      const Clock::time_point t = Clock::now();
+      const std::optional<std::string> why = p.geometry_problem(codes);
+      seconds += since(t);
+      ++tested;
+      if (!why) return true;
+      ++rejected;
+      last_problem = *why;
+      if (++rejected_in_search >= limit) capped = true;
+      return false;
+    };
+  }
+  // A search that the cap cut short proved nothing.
+  void settle(PlanSearchStatus& status) const {
+    if (capped && status == PlanSearchStatus::Exhausted) status = PlanSearchStatus::Budget;
+  }
+};
+
+namespace {
 
 // One run of the tree-guided search on one problem.
 struct Attempt {
@@ -55,6 +98,9 @@ class TreePlanner {
     rank_.assign(p.model.subgraphs.size(), 0);
     for (std::size_t r = 0; r < decisive.size(); ++r) rank_[decisive[r]] = r;
   }
+
+  // The last test of every complete plan (GeometryGate); empty: none.
+  void set_accept(std::function<bool(std::span<const DirectionCode>)> accept) { accept_ = std::move(accept); }
 
   const std::vector<Substructure>& substructures() const { return subs_; }
   const CoConstructionForest& forest() const { return forest_; }
@@ -267,6 +313,7 @@ class TreePlanner {
   bool complete_rest() {
     PlanSearchOptions so;
     so.seconds = std::max(0.0001, std::chrono::duration<double>(deadline_ - Clock::now()).count());
+    so.accept = accept_;
     const PlanSearchResult r = exhaustive_plan_search(p_.model, checker_, so, codes_);
     attempt_->candidates += r.nodes;
     if (r.status == PlanSearchStatus::Budget) budget_hit_ = true;
@@ -287,23 +334,32 @@ class TreePlanner {
   std::vector<std::vector<CageId>> key_of_;  // per node: its local key per instance, when formed
   Attempt* attempt_ = nullptr;
   bool budget_hit_ = false;
+  std::function<bool(std::span<const DirectionCode>)> accept_;
 };
 
 // The tree order, then, past its candidate budget and while time remains, the decisive order
 // exhaustively (at most `fallback_nodes` nodes; 0: no limit), which keeps the search complete:
 // an Exhausted result from either is a proof.
-Attempt tree_then_decisive(TreePlanner& planner, const JointGraphModel& model, const PlanChecker& checker,
-                           Clock::time_point deadline, std::size_t fallback_nodes) {
+// Complete plans pass `gate`'s geometric test for `problem` too.
+Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem, const PlanChecker& checker,
+                           Clock::time_point deadline, std::size_t fallback_nodes, GeometryGate& gate) {
+  gate.start_search();
+  planner.set_accept(gate.accept_for(problem));
   Attempt a = planner.run();
-  if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) return a;
+  if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) {
+    gate.settle(a.status);
+    return a;
+  }
   PlanSearchOptions so;
   so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
   so.max_nodes = fallback_nodes;
-  const PlanSearchResult r = exhaustive_plan_search(model, checker, so);
+  so.accept = gate.accept_for(problem);
+  const PlanSearchResult r = exhaustive_plan_search(problem.model, checker, so);
   a.candidates += r.nodes;
   a.status = r.status;
   a.codes = r.codes;
   a.by_fallback = true;
+  gate.settle(a.status);
   return a;
 }
 
@@ -331,12 +387,15 @@ std::vector<Rotation> flips_of(const PlanningProblem& p, PartId part) {
 }  // namespace
 
 CoConstruction::CoConstruction(Options options)
-    : InterlockingStage("interlocking.co_construction", options.max_keys, options.joints), options_(std::move(options)) {}
+    : InterlockingStage("interlocking.co_construction", options.max_keys, options.joints, options.geometry_check), options_(std::move(options)) {}
 
 const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
   static const config::Schema<Options> schema = [] {
     config::Schema<Options> s("interlocking.co_construction options");
     pipeline::add_common_fields(s);
+    s.field("geometry_rejections", &Options::geometry_rejections,
+            "most plans the geometric check may reject in one search before it counts as out of budget")
+        .ge(1);
     s.field("max_cycle", &Options::max_cycle, "longest cycle taken as a substructure (3 or 4)").ge(3).le(4);
     s.field("dependency", &Options::dependency, "backward dependency along tree edges: prefer, require or off")
         .one_of({"prefer", "require", "off"});
@@ -457,6 +516,39 @@ std::shared_ptr<const PlanningProblem> best_association_break(
 }  // namespace
 
 pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem> problem, pipeline::Context& ctx) const {
+  GeometryGate gate;
+  gate.limit = options_.geometry_rejections;
+  // Plans by the joint model alone first (cheap), then one geometric test of the plan found.
+  // Most plans pass it; only when it fails is everything planned again with each complete plan
+  // tested, which costs a solids build per plan.
+  pipeline::PlanOutcome out = plan_pass(problem, ctx, gate);
+  if (!out.codes.empty() && out.problem->geometry) {
+    gate.enabled = true;
+    gate.start_search();
+    if (gate.accept_for(*out.problem)(out.codes)) {
+      out.geometry_checked = true;
+    } else {
+      ctx.info("co_construction: the plan's part solids fail the geometric check (" + gate.last_problem +
+               "); planning again, testing every complete plan");
+      pipeline::PlanOutcome again = plan_pass(problem, ctx, gate);
+      again.stats.candidates += out.stats.candidates;
+      again.stats.backtracks += out.stats.backtracks;
+      again.stats.seconds += out.stats.seconds;
+      again.geometry_checked = !again.codes.empty();
+      out = std::move(again);
+    }
+  }
+  out.stats.figures.push_back({"geometry_tests", static_cast<double>(gate.tested)});
+  out.stats.figures.push_back({"geometry_rejections", static_cast<double>(gate.rejected)});
+  out.stats.figures.push_back({"geometry_seconds", gate.seconds});
+  if (gate.tested > 0)
+    ctx.info("co_construction: geometric check: " + std::to_string(gate.rejected) + " of " +
+             std::to_string(gate.tested) + " complete plans rejected, " + std::to_string(gate.seconds) + " s");
+  return out;
+}
+
+pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningProblem> problem, pipeline::Context& ctx,
+                                                GeometryGate& gate) const {
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_budget));
@@ -480,7 +572,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
     std::string last;
     for (;;) {
       TreePlanner planner(*current, *current->checker, options_, deadline);
-      Attempt a = tree_then_decisive(planner, current->model, *current->checker, deadline, options_.fallback_nodes);
+      Attempt a = tree_then_decisive(planner, *current, *current->checker, deadline, options_.fallback_nodes, gate);
       out.stats.candidates += a.candidates;
       out.stats.backtracks += a.backtracks;
       if (a.status == PlanSearchStatus::Found) {
@@ -527,8 +619,14 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
                 " (" + std::to_string(breaks) + " association breaks)";
   }
 
+  const auto geometry_note = [&] {
+    return std::to_string(gate.rejected) + " of " + std::to_string(gate.tested) +
+           " complete plans rejected by the geometric check of their part solids" +
+           (gate.last_problem.empty() ? std::string() : " (last: " + gate.last_problem + ")");
+  };
   if (out.codes.empty()) {
     out.failure = failures.empty() ? "time budget spent before any search" : failures;
+    if (gate.rejected > 0) out.failure += "; " + geometry_note();
     // Say which designs block the plan on their own (on the best decomposition, its poses).
     std::string alone;
     for (std::size_t di = 0; di < problem->decomposition.designs.size(); ++di) {
@@ -570,7 +668,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
       CoConstruction::Options complete = options_;
       complete.strict_lig = false;
       TreePlanner planner(solved, tighter, complete, key_deadline);
-      const Attempt r = tree_then_decisive(planner, solved.model, tighter, key_deadline, options_.key_search_nodes);
+      const Attempt r = tree_then_decisive(planner, solved, tighter, key_deadline, options_.key_search_nodes, gate);
       out.stats.candidates += r.candidates;
       if (r.status == PlanSearchStatus::Found) {
         out.codes = r.codes;
@@ -607,6 +705,8 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
     const double before = best;
     std::size_t changes = 0, tried = 0;
     std::vector<DirectionCode> codes = out.codes;
+    gate.start_search();
+    const auto accept = gate.accept_for(solved);
     for (const JointSubgraph& sub : solved.model.subgraphs) {
       if (sub.solutions.size() < 2 || tried >= options_.tidy_candidates) continue;
       const std::vector<DirectionCode> keep = codes;
@@ -620,6 +720,11 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
           continue;
         }
         const double p = penalty_of(codes);
+        // Only an improvement is worth a geometric test (it builds every part's solid).
+        if (p < best - 1e-9 && accept && !accept(codes)) {
+          codes = keep;
+          continue;
+        }
         if (p < best - 1e-9) {
           best = p;
           out.codes = codes;

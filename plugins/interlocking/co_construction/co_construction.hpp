@@ -42,6 +42,8 @@
 
 namespace rif::plugins::interlocking {
 
+struct GeometryGate;
+
 /// The stage (see the file comment).
 class CoConstruction : public pipeline::InterlockingStage {
  public:
@@ -51,6 +53,12 @@ class CoConstruction : public pipeline::InterlockingStage {
     std::size_t max_keys = 3;
     /// The joint catalog, in order of preference.
     std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+    /// Judge complete plans by their part solids too (exact boxes and the `rif verify` check);
+    /// a plan that fails is passed over and the search goes on.
+    bool geometry_check = true;
+    /// Most plans the geometric test may reject in one search before the search counts as
+    /// out of budget (each test builds every part's solid).
+    std::size_t geometry_rejections = 32;
     /// Longest cycle taken as a substructure (3 or 4; the paper: 4).
     std::size_t max_cycle = 4;
     /// Backward dependency along tree edges: "prefer" (try such choices first), "require"
@@ -103,6 +111,11 @@ class CoConstruction : public pipeline::InterlockingStage {
                              pipeline::Context& ctx) const override;
 
  private:
+  // One planning pass (every step of the file comment); complete plans also pass `gate` when
+  // it is enabled.
+  pipeline::PlanOutcome plan_pass(std::shared_ptr<const pipeline::PlanningProblem> problem, pipeline::Context& ctx,
+                                  GeometryGate& gate) const;
+
   Options options_;
 };
 

@@ -133,7 +133,7 @@ class Forward {
 }  // namespace
 
 ForwardSingleKey::ForwardSingleKey(Options options)
-    : InterlockingStage("interlocking.forward_single_key", options.max_keys, options.joints),
+    : InterlockingStage("interlocking.forward_single_key", options.max_keys, options.joints, options.geometry_check),
       options_(std::move(options)) {}
 
 const config::Schema<ForwardSingleKey::Options>& ForwardSingleKey::schema() {

@@ -28,6 +28,8 @@ class ForwardSingleKey : public pipeline::InterlockingStage {
     std::size_t max_keys = 1;
     /// The joint catalog, in order of preference.
     std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+    /// Judge the plan found by its part solids too (the construction itself does not retry).
+    bool geometry_check = true;
     /// Wall-clock budget, seconds, shared by all designs.
     double time_budget = 10.0;
   };

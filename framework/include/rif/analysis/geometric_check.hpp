@@ -48,6 +48,7 @@
 
 #include "rif/geometry/box.hpp"
 #include "rif/geometry/direction.hpp"
+#include "rif/geometry/rotation.hpp"
 
 namespace rif {
 
@@ -219,6 +220,57 @@ struct GeometricReport {
   /// Every part mesh and every design passed.
   bool ok = false;
 };
+
+/// One placement of a part in a design, as check_geometry takes it.
+struct GeometricPlacement {
+  /// Index into GeometricInput::parts.
+  std::size_t part = 0;
+  /// Its label in messages ("P2", "P2#2").
+  std::string label;
+  /// World pose of the part's frame.
+  Transform pose;
+};
+
+/// One claimed disassembly step: placement indices moved together along a direction.
+struct GeometricStep {
+  /// The moving placements (indices into GeometricDesign::placements).
+  std::vector<std::size_t> parts;
+  /// World direction.
+  Direction direction = Direction::PosZ;
+  /// Distance in micrometres; empty for removal to infinity.
+  std::optional<Length> distance;
+};
+
+/// One design with what is claimed about it.
+struct GeometricDesign {
+  /// Design name.
+  std::string name;
+  /// Its placements.
+  std::vector<GeometricPlacement> placements;
+  /// Claimed keys (placement indices, no repeats).
+  std::vector<std::size_t> keys;
+  /// Claimed verdict.
+  bool interlocking = true;
+  /// A disassembly sequence is claimed (possibly empty for a one-part design).
+  bool has_steps = false;
+  /// The claimed disassembly.
+  std::vector<GeometricStep> steps;
+};
+
+/// Everything check_geometry judges: part solids (boxes in each part's frame) and designs.
+struct GeometricInput {
+  /// The part solids, each with its id and where it came from.
+  std::vector<PartMeshReport> parts;
+  /// The designs.
+  std::vector<GeometricDesign> designs;
+};
+
+/// The checks of check_output_dir (overlaps, blocking, keys, interlocking, disassembly) on
+/// solids already in memory: check_output_dir reads the files and calls this, and a planner
+/// can judge the solids it would write before writing anything (the same code decides both).
+/// GeometricReport::out_dir is left empty. Throws GeometricInputError for a bad clearance or a
+/// placement, key or step that names no part.
+GeometricReport check_geometry(const GeometricInput& input, const GeometricCheckOptions& options = {});
 
 /// Checks OUT/result.json against OUT/parts/*.stl (each part's "mesh" in result.json, or
 /// parts/<id>.stl when it has none). Throws GeometricInputError for unreadable or malformed

@@ -9,6 +9,7 @@
 /// assigned), which is what makes the pruning bite.
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct PlanSearchOptions {
   /// that design impossible on its own, whatever the others (used to say which design blocks
   /// a plan).
   std::vector<std::size_t> designs;
+  /// A last test of complete plans that the checker calls valid (e.g. the geometry of their
+  /// part solids, rif/model/plan_geometry.hpp), only when `designs` is empty; empty: none. A
+  /// plan it rejects counts as invalid and the search goes on, so an exhausted search then
+  /// proves that no plan passes both the checker and this test.
+  std::function<bool(std::span<const DirectionCode>)> accept;
 };
 
 /// How a search ended.

@@ -43,6 +43,10 @@ BoxSolid make_box_solid(const Box& base, std::span<const Box> adds, std::span<co
 /// touch.
 Int128 overlap_volume(const BoxSolid& a, const BoxSolid& b);
 
+/// Whether the interiors of `a` moved by `shift` and of `b` meet (overlap_volume > 0), without
+/// summing: stops at the first meeting pair of boxes.
+bool interiors_meet(const BoxSolid& a, const BoxSolid& b, const Vec3i& shift = {});
+
 /// `solid` under `t` (world = R * local + t).
 BoxSolid transformed(const BoxSolid& solid, const Transform& t);
 

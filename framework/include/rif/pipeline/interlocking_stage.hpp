@@ -5,8 +5,17 @@
 /// judge the plan it found before publishing it. A plan the analyzer rejects is never
 /// published: the stage throws NoSolutionError (exit 1) naming the objections.
 ///
-/// A strategy derives from InterlockingStage, keeps `max_keys` and `joints` among its Options
-/// (declared with add_common_fields), and implements plan().
+/// A strategy derives from InterlockingStage, keeps `max_keys`, `joints` and `geometry_check`
+/// among its Options (declared with add_common_fields), and implements plan().
+///
+/// ## Geometric acceptance
+/// With `geometry_check` on, a plan is also judged by the part solids it would get
+/// (rif/model/plan_geometry.hpp: exact boxes, then the independent check behind `rif verify`),
+/// with the clearance and mortise/tenon swapping of the pipeline's exporters.meshes stage (its
+/// options when the pipeline has one, else their defaults). Strategies test their complete
+/// plans with PlanningProblem::geometry_problem and go on searching when one fails; the stage
+/// tests the final plan again and never publishes one that fails (NoSolutionError, exit 1,
+/// naming the finding).
 ///
 /// ```cpp
 /// class MyStrategy : public rif::pipeline::InterlockingStage {
@@ -16,12 +25,14 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "rif/analysis/plan_check.hpp"
 #include "rif/config/constraints.hpp"
 #include "rif/config/schema.hpp"
+#include "rif/model/build_solids.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "rif/model/joint_type.hpp"
 #include "rif/pipeline/stage.hpp"
@@ -34,15 +45,21 @@ struct InterlockingCommon {
   std::size_t max_keys = 3;
   /// The joint catalog: joints.* plugins, in order of preference.
   std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+  /// Judge plans by their part solids too (see the file comment).
+  bool geometry_check = true;
 };
 
-/// Declares `max_keys` and `joints` on a strategy's schema, so that every strategy documents
-/// them alike. Options must have the two fields `std::size_t max_keys` and
-/// `std::vector<std::string> joints` (defaults as in InterlockingCommon).
+/// Declares `max_keys`, `joints` and `geometry_check` on a strategy's schema, so that every
+/// strategy documents them alike. Options must have the fields `std::size_t max_keys`,
+/// `std::vector<std::string> joints` and `bool geometry_check` (defaults as in
+/// InterlockingCommon, except where a strategy says otherwise).
 template <class Options>
 void add_common_fields(config::Schema<Options>& s) {
   s.field("max_keys", &Options::max_keys, "most global keys per design (multi-key interlocking)").ge(1).le(64);
   s.field("joints", &Options::joints, "joint catalog: joints.* plugins, in order of preference");
+  s.field("geometry_check", &Options::geometry_check,
+          "also judge complete plans by their part solids (exact boxes, the rif verify check) and reject those "
+          "that fail");
 }
 
 /// Everything a strategy plans with. Built once per decomposition tried.
@@ -63,6 +80,11 @@ struct PlanningProblem {
   std::size_t max_keys = 3;
   /// Which of the co-decomposition's results this is (0: the best).
   std::size_t decomposition_rank = 0;
+  /// The solid options of the geometric acceptance test; empty when geometry_check is off.
+  std::optional<SolidOptions> geometry;
+  /// The geometric acceptance test of a complete plan (one code per half joint of `model`):
+  /// what its part solids fail, or nothing when they pass or when the test is off.
+  std::optional<std::string> geometry_problem(std::span<const DirectionCode> codes) const;
 };
 
 /// What a strategy returns.
@@ -80,6 +102,9 @@ struct PlanOutcome {
   PlanSearchStats stats;
   /// Why no plan was found, when codes is empty.
   std::string failure;
+  /// The strategy tested `codes` with PlanningProblem::geometry_problem and they passed (the
+  /// stage then does not build the same solids again).
+  bool geometry_checked = false;
 };
 
 /// The base of interlocking.* stages (see the file comment).
@@ -101,7 +126,8 @@ class InterlockingStage : public Stage {
 
  protected:
   /// `full_name` is the plugin's "interlocking.<name>"; the rest are the common options.
-  InterlockingStage(std::string full_name, std::size_t max_keys, std::vector<std::string> joints);
+  InterlockingStage(std::string full_name, std::size_t max_keys, std::vector<std::string> joints,
+                    bool geometry_check);
 
   /// The strategy. `problem` is for the best decomposition; the strategy may build others with
   /// make_problem (the alternatives are in problem.decomposition.alternatives).
@@ -114,10 +140,12 @@ class InterlockingStage : public Stage {
   std::string full_name_;
   std::size_t max_keys_;
   std::vector<std::string> joint_names_;
+  bool geometry_check_ = true;
   // Filled at the start of run (needs the registry and the config).
   mutable std::vector<std::unique_ptr<Plugin>> joint_plugins_;
   mutable std::vector<JointCatalogEntry> catalog_;
   mutable config::FunctionalStability stability_;
+  mutable SolidOptions solid_options_;
 };
 
 /// The forbidden-direction masks of `d` under `fs` (per design, per cage; keys are not known

@@ -28,6 +28,9 @@ struct RandomBaselineOptions {
   std::size_t max_keys = 3;
   /// The joint catalog: joints.* plugins, in order of preference.
   std::vector<std::string> joints = {"joints.mortise_tenon", "joints.halved", "joints.dovetail"};
+  /// Judge the plan found by its part solids too. Off by default: the baselines count trials
+  /// under the joint model alone, as the paper's Table 2 does.
+  bool geometry_check = false;
   /// Number of random trials (the paper: 10^7).
   std::size_t trials = 1'000'000;
   /// Stop at the first valid plan (false: run every trial, to count them all as in Table 2).

@@ -82,7 +82,7 @@ TEST(CoConstruction, TwoCopiesOfATriangleShareEverythingAndNeedOneKey) {
 TEST(CoConstruction, TwoBoardsCannotHaveOneKeyAndThatIsProven) {
   const std::string cfg = write_experiment("pair", {{"pair", kPair}}, "interlocking.co_construction");
   try {
-    run(cfg, {"pipeline.plan.options.max_keys=1"});
+    run(cfg, {"pipeline.plan.options.max_keys=1", "pipeline.plan.options.extra_parts=false"});
     FAIL() << "a two-part assembly planned with one key";
   } catch (const pipeline::NoSolutionError& e) {
     EXPECT_NE(std::string(e.what()).find("proven"), std::string::npos) << e.what();
@@ -90,6 +90,32 @@ TEST(CoConstruction, TwoBoardsCannotHaveOneKeyAndThatIsProven) {
   const auto ok = run(cfg, {"pipeline.plan.options.max_keys=2"});
   const JointPlan& plan = ok.context->get<JointPlan>();
   EXPECT_EQ(plan.designs[0].keys.size(), 2u);
+  EXPECT_EQ(plan.decomposition.parts.size(), 2u);  // two keys need no extra part
+}
+
+TEST(CoConstruction, AsksForAnExtraPartWhenNoPlanExistsWithoutIt) {
+  // The edge between the two boards is in no cycle; the co-decomposition proposes a connector
+  // touching both, which makes a 3-cycle: one LIG, one key (as for the triangle above).
+  const std::string cfg = write_experiment("pair-extra", {{"pair", kPair}}, "interlocking.co_construction");
+  const auto r = run(cfg, {"pipeline.plan.options.max_keys=1"});
+  const JointPlan& plan = r.context->get<JointPlan>();
+  ASSERT_EQ(plan.decomposition.parts.size(), 3u);
+  EXPECT_TRUE(plan.decomposition.parts[2].extra);
+  ASSERT_EQ(plan.designs.size(), 1u);
+  EXPECT_EQ(plan.designs[0].assembly.parts.size(), 3u);
+  EXPECT_EQ(plan.designs[0].keys.size(), 1u);
+  EXPECT_TRUE(plan.designs[0].interlocking);
+  EXPECT_TRUE(judge_joint_plan(plan, 1).empty());
+  bool reported = false;
+  for (const auto& [figure, value] : plan.stats.figures)
+    if (figure == "extra_parts_inserted") reported = value == 1.0;
+  EXPECT_TRUE(reported);
+  // The connector is a proper cage of the design: it touches both boards and overlaps neither.
+  const DecomposedDesign& dd = plan.decomposition.designs[0];
+  ASSERT_EQ(dd.cages.size(), 3u);
+  EXPECT_TRUE(dd.cages[2].extra);
+  EXPECT_EQ(dd.parts_graph.edge_count(), 3u);
+  EXPECT_TRUE(dd.weak_edges.empty());
 }
 
 TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {

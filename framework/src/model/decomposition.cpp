@@ -297,6 +297,74 @@ std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, 
   return out;
 }
 
+Decomposition with_extra_parts(const Decomposition& d, std::size_t* added) {
+  Decomposition out = d;
+  out.alternatives.clear();
+  out.pairs.clear();
+  std::size_t inserted = 0;
+  const std::size_t first_new = out.parts.size();
+  for (std::size_t di = 0; di < out.designs.size(); ++di) {
+    DecomposedDesign& dd = out.designs[di];
+    const DesignId design(static_cast<DesignId::value_type>(di));
+    bool changed = false;
+    for (ExtraPartProposal& pr : dd.extra_parts) {
+      if (pr.inserted || !pr.box.is_proper()) continue;
+      const Vec3i extent = pr.box.size();
+      // A new part of this size that this design does not use yet, else a new one.
+      std::optional<PartId> part;
+      for (std::size_t p = first_new; p < out.parts.size() && !part; ++p) {
+        const DecompositionPart& candidate = out.parts[p];
+        const bool used_here = std::find(candidate.designs.begin(), candidate.designs.end(), design) != candidate.designs.end();
+        if (!used_here && cage_similarity(candidate.size, extent) >= 1.0 - 1e-12) part = candidate.id;
+      }
+      if (!part) {
+        DecompositionPart np;
+        np.id = PartId(static_cast<PartId::value_type>(out.parts.size()));
+        np.name = "P" + std::to_string(out.parts.size() + 1);
+        np.size = extent;
+        np.extra = true;
+        out.parts.push_back(np);
+        part = np.id;
+      } else {
+        ++out.stats.correspondences;  // one more design shares this connector
+      }
+      DecompositionPart& dp = out.parts[part->value];
+      dp.designs.push_back(design);
+      std::sort(dp.designs.begin(), dp.designs.end());
+      DecomposedCage c;
+      c.id = CageId(static_cast<CageId::value_type>(dd.cages.size()));
+      c.label = "extra." + dd.cages.at(pr.a.value).label + "." + dd.cages.at(pr.b.value).label;
+      c.box = pr.box;
+      c.reference = pr.box;
+      c.part = dp.id;
+      const Box local{{0, 0, 0}, dp.size};
+      for (const Rotation& r : Rotation::all())
+        if (r.apply(local).size() == extent) c.candidate_poses.push_back(r);
+      const Box turned = c.candidate_poses.front().apply(local);
+      c.pose = Transform{c.candidate_poses.front(), pr.box.min - turned.min};
+      c.extra = true;
+      pr.inserted = true;
+      pr.cage = c.id;
+      dd.cages.push_back(std::move(c));
+      changed = true;
+      ++inserted;
+    }
+    if (!changed) continue;
+    std::vector<Box> boxes;
+    for (const DecomposedCage& c : dd.cages) boxes.push_back(c.box);
+    dd.parts_graph = PartsGraph::from_boxes(boxes);
+    for (const DecomposedCage& c : dd.cages) dd.parts_graph.set_part(c.id, c.part);
+    dd.weak_edges = dd.parts_graph.edges_in_no_short_cycle();
+  }
+  if (inserted > 0) {
+    const auto locations = joint_locations(out);
+    for (std::size_t p = 0; p < out.parts.size(); ++p) out.parts[p].joints = locations[p];
+    out.stats.common_parts = out.parts.size();
+  }
+  if (added != nullptr) *added = inserted;
+  return out;
+}
+
 std::size_t copies_needed(const Decomposition& d, PartId part) {
   std::size_t most = 0;
   for (const DecomposedDesign& design : d.designs) {

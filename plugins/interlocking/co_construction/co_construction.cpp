@@ -412,6 +412,8 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
             "most association breaks tried per decomposition");
     s.field("try_alternatives", &Options::try_alternatives,
             "try the co-decomposition's other results when the best cannot be planned");
+    s.field("extra_parts", &Options::extra_parts,
+            "when no result can be planned, insert the connectors the co-decomposition proposes and plan again");
     s.field("minimize_keys", &Options::minimize_keys, "search for plans with fewer keys after the first");
     s.field("tidy", &Options::tidy,
             "prefer plans with fewer undesirable features (unused half joints, tenons on outer and floor faces)");
@@ -561,6 +563,12 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   const Decomposition& original = ctx.get<Decomposition>();
   if (options_.try_alternatives)
     for (const Decomposition& alt : original.alternatives) decompositions.push_back(&alt);
+  // Last, the best one with the connectors it proposes for edges in no 3- or 4-cycle put in:
+  // asking the co-decomposition for extra parts rather than giving up.
+  std::size_t extra_added = 0;
+  const Decomposition with_extra =
+      options_.extra_parts ? with_extra_parts(problem->decomposition, &extra_added) : Decomposition{};
+  if (extra_added > 0) decompositions.push_back(&with_extra);
 
   std::string failures;
   bool any_budget = false;
@@ -588,6 +596,12 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
                              {"decomposition_rank", static_cast<double>(rank)},
                              {"association_breaks", static_cast<double>(breaks)}};
         if (a.by_fallback) out.stats.figures.push_back({"found_by_fallback", 1.0});
+        if (decompositions[rank] == &with_extra) {
+          out.stats.figures.push_back({"extra_parts_inserted", static_cast<double>(extra_added)});
+          ctx.info("co_construction: no plan without extra parts; planned with the " + std::to_string(extra_added) +
+                   " connectors the co-decomposition proposes inserted (" +
+                   std::to_string(with_extra.parts.size()) + " common parts)");
+        }
         out.stats.figures.push_back({"seconds_to_first_plan", since(start)});
         ctx.info("co_construction: " + std::to_string(planner.substructures().size()) + " substructures, " +
                  std::to_string(planner.forest().nodes.size()) + " tree nodes, " + std::to_string(a.candidates) +
@@ -615,7 +629,11 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       ++breaks;
     }
     if (!out.codes.empty()) break;
-    failures += (failures.empty() ? "" : "; ") + std::string("decomposition ") + std::to_string(rank) + ": " + last +
+    failures += (failures.empty() ? "" : "; ") +
+                (decompositions[rank] == &with_extra ? "the best with its " + std::to_string(extra_added) +
+                                                           " proposed connectors inserted"
+                                                     : std::string("decomposition ") + std::to_string(rank)) +
+                ": " + last +
                 " (" + std::to_string(breaks) + " association breaks)";
   }
 

@@ -22,7 +22,8 @@
 ///    keys and disassemblable by straight-line removal.
 /// 4. When stuck: break the orientation association of a part instance that the failing nodes
 ///    involve (flip it by a symmetry of its box, which moves and splits its half joints), then
-///    try the co-decomposition's other results (feedback instead of giving up).
+///    try the co-decomposition's other results, and last the best one with the connectors it
+///    proposes inserted (feedback instead of giving up: rif::with_extra_parts).
 /// 5. Fewer keys (the paper "may not achieve minimal number of global keys"): a complete
 ///    search for a plan with at most k - 1 keys per design, k the plan's largest key count, down
 ///    to 1, within a node budget; an exhausted search is a proof that fewer keys are impossible
@@ -85,6 +86,10 @@ class CoConstruction : public pipeline::InterlockingStage {
     std::size_t max_association_breaks = 12;
     /// Try the co-decomposition's other results when the best one cannot be planned.
     bool try_alternatives = true;
+    /// When none can be planned, insert the connectors the co-decomposition proposes for
+    /// parts-graph edges in no 3- or 4-cycle (rif::with_extra_parts) into the best one and plan
+    /// again: feedback that asks for extra parts instead of giving up.
+    bool extra_parts = true;
     /// Search for plans with fewer keys after the first plan.
     bool minimize_keys = true;
     /// After the key search, one pass over the subgraphs that takes another solution where the

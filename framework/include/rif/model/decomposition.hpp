@@ -348,4 +348,15 @@ std::size_t copies_needed(const Decomposition& d, PartId part);
 /// merge with each other. Indexed by part; each list ordered by face then region.
 std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, double merge_iou = 0.5);
 
+/// `d` with the extra parts it proposes but did not insert (every ExtraPartProposal with a
+/// proper box and `inserted` false): one cage per proposal, labelled "extra.<a>.<b>" after the
+/// edge's cages, filled by a new part of the connector's size; connectors of one size (up to
+/// axis order) in different designs share a part, as the decomposer's insert_extra_parts does.
+/// The proposals become inserted; parts graphs, weak edges, joint locations, the part count and
+/// correspondences are recomputed; alternatives and pair graphs are dropped (the result is one
+/// decomposition to plan on). What a planner asks for when no plan exists without them (paper
+/// section 4, "Facilitate interlocking"). `added`, when given, receives the number of cages
+/// inserted (0: `d` had nothing to insert, and the result equals it but for the dropped lists).
+Decomposition with_extra_parts(const Decomposition& d, std::size_t* added = nullptr);
+
 }  // namespace rif

@@ -153,5 +153,47 @@ TEST(VoxelDisassembly, GroupFreeOnlyAsAUnionLeavesAtOnce) {
   EXPECT_EQ(test::check_voxel_plan(v, plan.moves), "");
 }
 
+// Solids as unions of boxes: a box held in a closed shell cannot leave; with the shell's top
+// open it leaves upwards first, and the shell (six boxes of one part) then has nothing to
+// leave from.
+std::vector<Box> shell(bool open_top) {
+  std::vector<Box> walls = {{{0, 0, 0}, {30, 30, 10}},    {{0, 0, 10}, {10, 30, 20}}, {{20, 0, 10}, {30, 30, 20}},
+                            {{10, 0, 10}, {20, 10, 20}}, {{10, 20, 10}, {20, 30, 20}}};
+  if (!open_top) walls.push_back({{0, 0, 20}, {30, 30, 30}});
+  return walls;
+}
+
+TEST(SolidsDisassembly, ABoxInAClosedShellIsDeadlocked) {
+  const std::vector<std::vector<Box>> solids = {shell(false), {{{10, 10, 10}, {20, 20, 20}}}};
+  const DisassemblyPlan plan = plan_disassembly(solids, 0);
+  EXPECT_EQ(plan.status, DisassemblyStatus::Deadlocked);
+  EXPECT_EQ(plan.stuck_parts.size(), 2u);
+}
+
+TEST(SolidsDisassembly, AnOpenShellLetsItsBoxOutUpwards) {
+  const std::vector<std::vector<Box>> solids = {shell(true), {{{10, 10, 10}, {20, 20, 20}}}};
+  const DisassemblyPlan plan = plan_disassembly(solids, 0);
+  ASSERT_EQ(plan.status, DisassemblyStatus::Disassembled);
+  ASSERT_EQ(plan.moves.size(), 1u);
+  // Either the box leaves along +z or the shell along -z: nothing else is free.
+  const DisassemblyMove& m = plan.moves[0];
+  const bool box_up = m.parts == std::vector<std::size_t>{1} && m.direction == Direction::PosZ;
+  const bool shell_down = m.parts == std::vector<std::size_t>{0} && m.direction == Direction::NegZ;
+  EXPECT_TRUE(box_up || shell_down);
+}
+
+TEST(SolidsDisassembly, TheToleranceDecidesWhatTouches) {
+  // The box stands 2 units above the shell's open top. With tolerance 0 the walls hold it
+  // sideways and it leaves along z. With tolerance 20, no intersection with a 10-unit wall is
+  // thick enough to count, so nothing is in anyone's way and the first move tried (+x) is taken.
+  const std::vector<std::vector<Box>> solids = {shell(true), {{{10, 10, 10}, {20, 20, 22}}}};
+  const DisassemblyPlan strict = plan_disassembly(solids, 0);
+  ASSERT_EQ(strict.status, DisassemblyStatus::Disassembled);
+  EXPECT_TRUE(strict.moves[0].direction == Direction::PosZ || strict.moves[0].direction == Direction::NegZ);
+  const DisassemblyPlan loose = plan_disassembly(solids, 20);
+  ASSERT_EQ(loose.status, DisassemblyStatus::Disassembled);
+  EXPECT_EQ(loose.moves[0].direction, Direction::PosX);
+}
+
 }  // namespace
 }  // namespace rif

@@ -104,10 +104,12 @@ std::vector<RemovalStep> removal_steps(const DisassemblyPlan& plan, std::size_t 
   return steps;
 }
 
-DisassemblyPlan plan_disassembly(const Assembly& assembly) {
+namespace {
+
+// The greedy removal of the file comment over removal graphs R(d) (a -> b: b is in the way of a
+// leaving along d), whatever they were made from.
+DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
   DisassemblyPlan plan;
-  const std::size_t n = assembly.parts.size();
-  const BlockingGraphs g = removal_graphs(assembly);
   PartSet remaining = PartSet::full(n);
   plan.states = 1;
   // A group that slides out whole must then come apart too, so each one taken out is put aside
@@ -162,6 +164,61 @@ DisassemblyPlan plan_disassembly(const Assembly& assembly) {
   }
   plan.status = DisassemblyStatus::Disassembled;
   return plan;
+}
+
+// Intersection thicker than `tol` on every axis.
+bool boxes_meet(const Box& a, const Box& b, Length tol) {
+  for (int ax = 0; ax < 3; ++ax)
+    if (std::min(a.max[ax], b.max[ax]) - std::max(a.min[ax], b.min[ax]) <= tol) return false;
+  return true;
+}
+
+// `b` extended along d up to `far` (a coordinate beyond everything on that axis).
+Box swept_to(const Box& b, Direction d, Length far) {
+  Box s = b;
+  const int ax = axis(d);
+  if (sign(d) > 0) s.max[ax] = std::max(s.max[ax], far);
+  else s.min[ax] = std::min(s.min[ax], -far);
+  return s;
+}
+
+}  // namespace
+
+DisassemblyPlan plan_disassembly(const Assembly& assembly) {
+  return plan_removal(removal_graphs(assembly), assembly.parts.size());
+}
+
+DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Length tolerance) {
+  const std::size_t n = solids.size();
+  // Far enough on every axis: past the largest coordinate magnitude of any box.
+  Length far = 1;
+  std::vector<Box> bounds(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const Box& b : solids[i]) {
+      bounds[i] = bounds[i].is_proper() ? bounds[i].united(b) : b;
+      for (int ax = 0; ax < 3; ++ax) far = std::max({far, std::abs(b.min[ax]) + 1, std::abs(b.max[ax]) + 1});
+    }
+  }
+  // R(d) from the sweeps. b in a's way along d exactly when a is in b's way along -d, so one
+  // test per pair and axis direction fills both (the transpose BlockingGraphs keeps).
+  BlockingGraphs g(n);
+  const auto in_way = [&](std::size_t a, Direction d, std::size_t b) {
+    if (!bounds[a].is_proper() || !bounds[b].is_proper() || !boxes_meet(swept_to(bounds[a], d, far), bounds[b], tolerance))
+      return false;
+    for (const Box& x : solids[a]) {
+      const Box s = swept_to(x, d, far);
+      for (const Box& y : solids[b])
+        if (boxes_meet(s, y, tolerance)) return true;
+    }
+    return false;
+  };
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      for (Direction d : {Direction::PosX, Direction::PosY, Direction::PosZ}) {
+        if (in_way(a, d, b)) g.add_block(a, b, d);
+        if (in_way(a, opposite(d), b)) g.add_block(a, b, opposite(d));
+      }
+  return plan_removal(g, n);
 }
 
 // =============================================================================================

@@ -1,5 +1,6 @@
 #include "rif/model/plan_geometry.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 
@@ -44,17 +45,15 @@ GeometricInput geometric_input(const JointPlan& plan, const PartSolids& solids) 
   return in;
 }
 
-std::optional<std::string> plan_geometry_problem(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
-                                                 const SolidOptions& options) {
-  SolidOptions boxes_only = options;
-  boxes_only.meshes = false;
-  // Collisions are found by the check itself (overlaps), no need to count them twice.
-  boxes_only.check_collisions = false;
-  const PartSolids solids = build_part_solids(plan, catalog, boxes_only);
-  GeometricCheckOptions go;
-  go.clearance_mm = options.clearance;
-  const GeometricReport report = check_geometry(geometric_input(plan, solids), go);
-  if (report.ok) return std::nullopt;
+namespace {
+
+// The design fails the check by its disassembly alone: solids, keys and verdict agree.
+bool fails_by_disassembly_only(const DesignGeometricReport& d) {
+  return !d.ok && d.overlaps.empty() && d.keys_match && d.interlocking == d.interlocking_claimed &&
+         (!d.interlocking_claimed || d.interlocking_with_claimed_keys);
+}
+
+std::string findings(const GeometricReport& report) {
   std::string why;
   for (const DesignGeometricReport& dr : report.designs) {
     if (dr.ok) continue;
@@ -62,6 +61,57 @@ std::optional<std::string> plan_geometry_problem(const JointPlan& plan, const st
            (dr.messages.empty() ? std::string("fails the geometric check") : dr.messages.front());
   }
   return why.empty() ? std::string("the part solids fail the geometric check") : why;
+}
+
+}  // namespace
+
+PlanGeometryVerdict settle_plan_geometry(JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
+                                         const SolidOptions& options) {
+  SolidOptions boxes_only = options;
+  boxes_only.meshes = false;
+  // Collisions are found by the check itself (overlaps), no need to count them twice.
+  boxes_only.check_collisions = false;
+  GeometricCheckOptions go;
+  go.clearance_mm = options.clearance;
+  PlanGeometryVerdict verdict;
+  for (int round = 0;; ++round) {
+    const PartSolids solids = build_part_solids(plan, catalog, boxes_only);
+    const GeometricReport report = check_geometry(geometric_input(plan, solids), go);
+    if (report.ok) return verdict;
+    bool changed = false;
+    for (std::size_t di = 0; di < report.designs.size() && round < 3; ++di) {
+      if (!fails_by_disassembly_only(report.designs[di])) continue;
+      const DecomposedDesign& dd = plan.decomposition.designs[di];
+      std::vector<std::vector<Box>> placed;
+      for (const DecomposedCage& c : dd.cages) {
+        std::vector<Box> world;
+        for (const Box& b : solids.parts.at(c.part.value).solid.boxes) world.push_back(c.pose.apply(b));
+        placed.push_back(std::move(world));
+      }
+      DisassemblyPlan replanned = plan_disassembly(placed, go.tolerance);
+      if (replanned.status != DisassemblyStatus::Disassembled) continue;
+      DisassemblyPlan& current = plan.designs[di].disassembly;
+      bool same = replanned.moves.size() == current.moves.size();
+      for (std::size_t m = 0; same && m < current.moves.size(); ++m)
+        same = replanned.moves[m].parts == current.moves[m].parts &&
+               replanned.moves[m].direction == current.moves[m].direction;
+      if (same) continue;
+      current = std::move(replanned);
+      if (std::find(verdict.replanned.begin(), verdict.replanned.end(), plan.designs[di].design) == verdict.replanned.end())
+        verdict.replanned.push_back(plan.designs[di].design);
+      changed = true;
+    }
+    if (!changed) {
+      verdict.problem = findings(report);
+      return verdict;
+    }
+  }
+}
+
+std::optional<std::string> plan_geometry_problem(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
+                                                 const SolidOptions& options) {
+  JointPlan copy = plan;
+  return settle_plan_geometry(copy, catalog, options).problem;
 }
 
 }  // namespace rif

@@ -21,9 +21,10 @@ std::vector<std::vector<std::uint8_t>> forbidden_masks(const Decomposition& d, c
   return out;
 }
 
-std::optional<std::string> PlanningProblem::geometry_problem(std::span<const DirectionCode> codes) const {
-  if (!geometry) return std::nullopt;
-  return plan_geometry_problem(make_joint_plan(decomposition, model, codes, catalog), catalog, *geometry);
+PlanGeometryVerdict PlanningProblem::geometry_problem(std::span<const DirectionCode> codes) const {
+  if (!geometry) return {};
+  JointPlan plan = make_joint_plan(decomposition, model, codes, catalog);
+  return settle_plan_geometry(plan, catalog, *geometry);
 }
 
 namespace {
@@ -142,10 +143,16 @@ void InterlockingStage::run(Context& ctx) {
     throw std::logic_error(msg.str());
   }
   // So do the part solids: a plan whose solids would fail `rif verify` is not a plan.
-  if (geometry_check_ && !outcome.geometry_checked)
-    if (const auto why = plan_geometry_problem(plan, p.catalog, solid_options_))
+  if (geometry_check_) {
+    const PlanGeometryVerdict v = settle_plan_geometry(plan, p.catalog, solid_options_);
+    if (v.problem)
       throw NoSolutionError(full_name_ + ": the plan found is valid for the joint model, but its part solids fail the "
-                                         "geometric check: " + *why);
+                                         "geometric check: " + *v.problem);
+    for (const std::string& design : v.replanned)
+      ctx.info(full_name_ + ": " + design +
+               ": disassembly planned on the part solids (a step of the joint model's sequence runs into joint "
+               "material)");
+  }
   for (const DesignPlan& dp : plan.designs) {
     std::string keys;
     for (const CageId k : dp.keys) keys += (keys.empty() ? "" : ", ") + dp.assembly.parts[k.value].name;

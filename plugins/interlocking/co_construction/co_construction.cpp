@@ -28,7 +28,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct GeometryGate {
   // Off: searches take plans by the joint model alone.
   bool enabled = false;
-  std::size_t limit = 32;
+  std::size_t limit = 500;
   std::size_t tested = 0;
   std::size_t rejected = 0;
   double seconds = 0.0;
@@ -46,12 +46,12 @@ struct GeometryGate {
     return [this, &p](std::span<const DirectionCode> codes) {
       if (capped) return false;
       const Clock::time_point t = Clock::now();
-      const std::optional<std::string> why = p.geometry_problem(codes);
+      const PlanGeometryVerdict v = p.geometry_problem(codes);
       seconds += since(t);
       ++tested;
-      if (!why) return true;
+      if (!v.problem) return true;
       ++rejected;
-      last_problem = *why;
+      last_problem = *v.problem;
       if (++rejected_in_search >= limit) capped = true;
       return false;
     };
@@ -527,16 +527,13 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
   if (!out.codes.empty() && out.problem->geometry) {
     gate.enabled = true;
     gate.start_search();
-    if (gate.accept_for(*out.problem)(out.codes)) {
-      out.geometry_checked = true;
-    } else {
+    if (!gate.accept_for(*out.problem)(out.codes)) {
       ctx.info("co_construction: the plan's part solids fail the geometric check (" + gate.last_problem +
                "); planning again, testing every complete plan");
       pipeline::PlanOutcome again = plan_pass(problem, ctx, gate);
       again.stats.candidates += out.stats.candidates;
       again.stats.backtracks += out.stats.backtracks;
       again.stats.seconds += out.stats.seconds;
-      again.geometry_checked = !again.codes.empty();
       out = std::move(again);
     }
   }

@@ -59,7 +59,7 @@ class CoConstruction : public pipeline::InterlockingStage {
     bool geometry_check = true;
     /// Most plans the geometric test may reject in one search before the search counts as
     /// out of budget (each test builds every part's solid).
-    std::size_t geometry_rejections = 32;
+    std::size_t geometry_rejections = 500;
     /// Longest cycle taken as a substructure (3 or 4; the paper: 4).
     std::size_t max_cycle = 4;
     /// Backward dependency along tree edges: "prefer" (try such choices first), "require"

@@ -68,6 +68,14 @@ std::vector<RemovalStep> removal_steps(const DisassemblyPlan& plan, std::size_t 
 /// come apart as well: its own moves follow once the rest is apart (relative to the group).
 DisassemblyPlan plan_disassembly(const Assembly& assembly);
 
+/// The same straight-line removal for solids given as unions of boxes in one world frame (one
+/// list per part, e.g. part solids with their joints placed in a design): a group leaves along
+/// d when the boxes of its parts, swept to infinity along d, meet no box of a part that stays,
+/// where boxes meet when their intersection is thicker than `tolerance` on all three axes (so
+/// that parts touching face to face slide along each other). No joint model is used: a tenon
+/// holds its partner by its geometry alone.
+DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Length tolerance);
+
 struct VoxelPlanOptions {
   /// Give up ("not_found") after visiting this many configurations in all.
   std::size_t max_states = 1'000'000;

@@ -28,9 +28,27 @@ namespace rif {
 /// are "(in memory)".
 GeometricInput geometric_input(const JointPlan& plan, const PartSolids& solids);
 
+/// What judging a plan by its solids found.
+struct PlanGeometryVerdict {
+  /// Nothing when every design passes; else the failing designs' first findings, one sentence
+  /// each ("desk: not interlocking ...").
+  std::optional<std::string> problem;
+  /// The designs whose disassembly was replaced by one planned on the solids.
+  std::vector<std::string> replanned;
+};
+
 /// Builds the exact box solids of `plan` (no meshes; `options.meshes` is ignored) and runs the
-/// geometric check on them with the same clearance. Returns nothing when every design passes,
-/// else the failing designs' first findings, one sentence each ("desk: not interlocking ...").
+/// geometric check on them with the same clearance. Where a design fails by its disassembly
+/// alone (a step runs into joint material the box model does not see, such as a tenon left
+/// standing once its partner has gone) and its solids still come apart by straight-line
+/// removal (rif::plan_disassembly on the placed solids), its disassembly becomes that sequence
+/// and the solids are built again, since their channels follow the sequence; at most three
+/// rounds. Keys, verdicts and joints are never changed.
+PlanGeometryVerdict settle_plan_geometry(JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
+                                         const SolidOptions& options = {});
+
+/// settle_plan_geometry on a copy of `plan`: what its solids fail, or nothing when they pass
+/// (possibly with another disassembly sequence).
 std::optional<std::string> plan_geometry_problem(const JointPlan& plan, const std::vector<JointCatalogEntry>& catalog,
                                                  const SolidOptions& options = {});
 

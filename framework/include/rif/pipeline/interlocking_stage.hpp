@@ -14,8 +14,9 @@
 /// with the clearance and mortise/tenon swapping of the pipeline's exporters.meshes stage (its
 /// options when the pipeline has one, else their defaults). Strategies test their complete
 /// plans with PlanningProblem::geometry_problem and go on searching when one fails; the stage
-/// tests the final plan again and never publishes one that fails (NoSolutionError, exit 1,
-/// naming the finding).
+/// settles the final plan (rif::settle_plan_geometry: a design whose joint-model disassembly
+/// runs into joint material gets a sequence planned on its solids) and never publishes one
+/// that fails (NoSolutionError, exit 1, naming the finding).
 ///
 /// ```cpp
 /// class MyStrategy : public rif::pipeline::InterlockingStage {
@@ -34,6 +35,7 @@
 #include "rif/config/schema.hpp"
 #include "rif/model/build_solids.hpp"
 #include "rif/model/joint_plan.hpp"
+#include "rif/model/plan_geometry.hpp"
 #include "rif/model/joint_type.hpp"
 #include "rif/pipeline/stage.hpp"
 
@@ -83,8 +85,8 @@ struct PlanningProblem {
   /// The solid options of the geometric acceptance test; empty when geometry_check is off.
   std::optional<SolidOptions> geometry;
   /// The geometric acceptance test of a complete plan (one code per half joint of `model`):
-  /// what its part solids fail, or nothing when they pass or when the test is off.
-  std::optional<std::string> geometry_problem(std::span<const DirectionCode> codes) const;
+  /// rif::settle_plan_geometry on its JointPlan; no problem when the test is off.
+  PlanGeometryVerdict geometry_problem(std::span<const DirectionCode> codes) const;
 };
 
 /// What a strategy returns.
@@ -102,9 +104,6 @@ struct PlanOutcome {
   PlanSearchStats stats;
   /// Why no plan was found, when codes is empty.
   std::string failure;
-  /// The strategy tested `codes` with PlanningProblem::geometry_problem and they passed (the
-  /// stage then does not build the same solids again).
-  bool geometry_checked = false;
 };
 
 /// The base of interlocking.* stages (see the file comment).

@@ -10,7 +10,11 @@ designs:
   - { name: chair_2,   mesh: designs/chair_2.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
-  - { id: decomp, type: decomposers.bipartite, options: { together: ["table chair_1 chair_2"] } }
+  # keep_alignments: false. Table 1's 16 common parts need the chairs' boards and the
+  # bookshelf's resized to each other's depths, which takes them off the front and back planes
+  # that all the bookshelf's boards share. Keeping every alignment (the default) gives 18.
+  - { id: decomp, type: decomposers.bipartite,
+      options: { together: ["table chair_1 chair_2"], keep_alignments: false } }
   - { id: plan, type: interlocking.co_construction }
   # Part solids with their joints, checked by rif verify before OUT is written; a cut list and
   # assembly instructions per design.

@@ -10,7 +10,11 @@ designs:
   - { name: bookshelf_4, mesh: designs/bookshelf_4.obj }
 pipeline:
   - { id: cages, type: cage_fitters.plane_grid }
-  - { id: decomp, type: decomposers.bipartite }
+  # keep_alignments: false. The mesh union fuses boards (bookshelf_3's left end is one 1000 mm
+  # column of four boards; bookshelf_1's bottom runs under its sides), so Table 1's 8 common
+  # parts need boards resized past the plane they share with their neighbours (bookshelf_3's
+  # bottom ends 40 mm beyond its end upright). Keeping every alignment (the default) gives 10.
+  - { id: decomp, type: decomposers.bipartite, options: { keep_alignments: false } }
   - { id: plan, type: interlocking.co_construction }
   # Part solids with their joints, checked by rif verify before OUT is written; a cut list and
   # assembly instructions per design.

@@ -134,6 +134,7 @@ TEST(UnmatchedReason, HasStableNames) {
   EXPECT_EQ(to_string(UnmatchedReason::BreaksSemantics), "breaks_semantics");
   EXPECT_EQ(to_string(UnmatchedReason::DifferentSubstructure), "different_substructure");
   EXPECT_EQ(to_string(UnmatchedReason::PartnersTaken), "partners_taken");
+  EXPECT_EQ(to_string(UnmatchedReason::BreaksAlignment), "breaks_alignment");
   EXPECT_EQ(to_string(UnmatchedReason::NoOtherDesign), "no_other_design");
 }
 

@@ -1,7 +1,8 @@
 // Co-decomposition cases whose optimum is known: a design and a rigid copy of it, a panel that
-// needs exactly one split (or two, recursively), a resize within alpha, a resize beyond it, a
-// resize that would break a contact, a symmetry group resized together, designs that stand at
-// once, and connectors for edges in no short cycle.
+// needs exactly one split (or two, recursively), a large panel cut into lengths of smaller boards
+// (remainder splits), a resize within alpha, a resize beyond it, a resize that would break a
+// contact or an alignment, a symmetry group resized together, designs that stand at once, and
+// connectors for edges in no short cycle.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "rif/config/diagnostics.hpp"
 #include "rif/model/decomposition.hpp"
+#include "rif/model/semantics.hpp"
 #include "support/paths.hpp"
 
 namespace rif {
@@ -114,13 +116,107 @@ TEST(KnownCases, RecursiveSplitCutsAPanelIntoThree) {
   EXPECT_NE(d.designs[0].find("back.b.a"), nullptr);
 
   // The paper's single cut cannot do it: two boards make 400 mm against 600 (Eq. 1 = 0.67).
+  // (Remainder splits, also beyond the paper, are off: they would cut one board's length off.)
   Options paper;
   paper.max_split_pieces = 2;
+  paper.remainder_splits = false;
   const Decomposition p = run(set, paper);
   EXPECT_EQ(p.stats.splits, 0u);
   const UnmatchedCage* u = unmatched(p, "whole", "back");
   ASSERT_NE(u, nullptr);
   EXPECT_EQ(u->reason, UnmatchedReason::SizeTooDifferent);
+}
+
+// Beyond the paper (the paper cut BED's large panel in two by hand): a 1950 x 900 platform
+// against two separate 900 x 650 tops of another design with its cross-section (900 x 25).
+// Neither Eq. 1 (650 / 1950) nor a stack or guided split fits (the tops add up to 1300), so a
+// remainder split cuts 650 off the platform for one top, and again off the rest for the other
+// (recursively): three 650 x 900 pieces, two shared, the third left with a part of its own.
+// Eq. 2 goes from -0.6 to 1.4 and #C stays 3. A 1300 platform needs one cut; a 1000 platform
+// none (the rest would be shorter than the piece: no nibbling).
+TEST(KnownCases, RemainderSplitsCutALargePanelIntoPiecesOfSmallerBoards) {
+  const auto tables = design("tables", {{"top_a", box(0, 0, 0, 900, 650, 25)}, {"top_b", box(1000, 0, 0, 1900, 650, 25)}});
+  const auto platform = [](double length) { return design("bed", {{"platform", box(0, 0, 0, length, 900, 25)}}); };
+  CageSet set;
+  set.designs = {platform(1950), tables};
+  const Decomposition d = run(set);
+  EXPECT_EQ(d.stats.splits, 2u);
+  EXPECT_EQ(d.stats.common_parts, 3u);
+  EXPECT_EQ(d.stats.correspondences, 2u);
+  EXPECT_EQ(d.stats.max_resize, 0.0);
+  EXPECT_NEAR(d.stats.objective, 2.0 - 0.5 * 3.0 + 0.3 * 3.0, 1e-9);
+  const DecomposedDesign& bed = d.designs[0];
+  ASSERT_EQ(bed.cages.size(), 3u);
+  std::vector<Box> pieces;
+  for (const DecomposedCage& c : bed.cages) pieces.push_back(c.box);
+  std::sort(pieces.begin(), pieces.end(), [](const Box& a, const Box& b) { return a.min.x < b.min.x; });
+  EXPECT_EQ(pieces[0], box(0, 0, 0, 650, 900, 25));
+  EXPECT_EQ(pieces[1], box(650, 0, 0, 1300, 900, 25));
+  EXPECT_EQ(pieces[2], box(1300, 0, 0, 1950, 900, 25));
+  ASSERT_EQ(d.unmatched.size(), 1u);
+  EXPECT_EQ(d.designs[d.unmatched[0].design.value].design, "bed");
+  EXPECT_EQ(d.unmatched[0].reason, UnmatchedReason::PartnersTaken) << d.unmatched[0].message;
+  for (const char* top : {"top_a", "top_b"}) EXPECT_EQ(unmatched(d, "tables", top), nullptr) << top;
+
+  set.designs = {platform(1300), tables};
+  const Decomposition two = run(set);
+  EXPECT_EQ(two.stats.splits, 1u);
+  EXPECT_EQ(two.stats.common_parts, 2u);
+  EXPECT_TRUE(two.unmatched.empty());
+
+  set.designs = {platform(1000), tables};
+  EXPECT_EQ(run(set).stats.splits, 0u);
+
+  Options off;
+  off.remainder_splits = false;
+  set.designs = {platform(1950), tables};
+  const Decomposition none = run(set, off);
+  EXPECT_EQ(none.stats.splits, 0u);
+  EXPECT_EQ(none.stats.common_parts, 3u);
+  EXPECT_EQ(none.unmatched.size(), 3u);
+}
+
+// Step 3 keeps alignments (keep_alignments, the default): a post 400 high whose top is in the
+// plane of a cap's top (the cap, 100 high, stands on a block) against the same with a 440 post
+// and a 140 cap. The posts (Eq. 1: 400 / 440) can only be matched by taking one post's top off
+// its design's plane: the cap cannot follow (it would change by 29% > alpha), nor can the post
+// grow downwards (it stands on the floor). So the pair is discarded and reported as
+// breaks_alignment; #C 5 (posts and caps alone, the blocks shared). With keep_alignments false
+// the posts are matched (#C 4) and one alignment is lost.
+TEST(KnownCases, PairThatWouldBreakAnAlignmentIsDiscarded) {
+  const auto stand = [](const std::string& name, double high, double cap) {
+    return design(name, {{"post", box(0, 0, 0, 20, 300, high)},
+                         {"block", box(200, 0, 0, 220, 100, 300)},
+                         {"cap", box(200, 0, 300, 220, 100, 300 + cap)}});
+  };
+  CageSet set;
+  set.designs = {stand("low", 400, 100), stand("high", 440, 140)};
+  const SemanticsSet semantics = compute_semantics(set);
+  const Decomposition d = run(set);
+  EXPECT_EQ(d.stats.common_parts, 5u);
+  EXPECT_EQ(d.stats.max_resize, 0.0);
+  for (const char* name : {"low", "high"}) {
+    const UnmatchedCage* u = unmatched(d, name, "post");
+    ASSERT_NE(u, nullptr) << name;
+    EXPECT_EQ(u->reason, UnmatchedReason::BreaksAlignment) << u->message;
+    EXPECT_NE(u->message.find("would break the alignment of the +z faces of post, cap"), std::string::npos)
+        << u->message;
+    EXPECT_EQ(unmatched(d, name, "block"), nullptr) << name;
+  }
+  for (const DecomposedDesign& dd : d.designs) EXPECT_EQ(dd.alignments_kept, dd.alignments_total) << dd.design;
+  EXPECT_TRUE(lost_alignments(d, set, semantics).empty());
+
+  Options loose;
+  loose.keep_alignments = false;
+  const Decomposition l = run(set, loose);
+  EXPECT_EQ(l.stats.common_parts, 4u);
+  for (const char* name : {"low", "high"}) EXPECT_EQ(unmatched(l, name, "post"), nullptr) << name;
+  std::size_t lost = 0;
+  for (const DecomposedDesign& dd : l.designs) lost += dd.alignments_total - dd.alignments_kept;
+  EXPECT_EQ(lost, 1u);
+  const std::vector<std::string> problems = lost_alignments(l, set, semantics);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("alignment of 'post', 'cap'"), std::string::npos) << problems[0];
 }
 
 // Two boards 100 and 110 mm high on a base: matched by resizing one of them by 9%.
@@ -175,7 +271,10 @@ TEST(KnownCases, PairBeyondAlphaIsReportedUnmatched) {
 
 // Two rails between two posts under a top: lengthening (or shortening) one rail moves a post,
 // which drags the other rail off the far post (or into it), so no rail can be matched (breaks
-// semantics); the top, free at its end, is resized and matched.
+// semantics). The top's ends are flush with the posts' outer faces: resizing it would take an
+// end off that plane, which no post can follow (a 20 mm post stretched by 40 mm), so with
+// keep_alignments (the default) it is refused too (breaks alignment); without, the top, free at
+// its end, is resized and matched.
 TEST(KnownCases, ResizeThatWouldLoseAContactIsRefused) {
   const auto frame = [](const std::string& name, double w) {
     return design(name, {{"post_l", box(0, 0, 0, 20, 20, 380)},
@@ -186,16 +285,27 @@ TEST(KnownCases, ResizeThatWouldLoseAContactIsRefused) {
   };
   CageSet set;
   set.designs = {frame("narrow", 400), frame("wide", 440)};
-  const Decomposition d = run(set);
-  EXPECT_EQ(d.stats.common_parts, 7u);
-  for (const char* name : {"narrow", "wide"}) {
-    for (const char* cage : {"rail", "stretcher"}) {
-      const UnmatchedCage* u = unmatched(d, name, cage);
-      ASSERT_NE(u, nullptr) << name << " " << cage;
-      EXPECT_EQ(u->reason, UnmatchedReason::BreaksSemantics) << u->message;
-      EXPECT_NE(u->message.find("would break a contact"), std::string::npos) << u->message;
+  Options loose;
+  loose.keep_alignments = false;
+  for (const Options& options : {Options{}, loose}) {
+    const Decomposition d = run(set, options);
+    EXPECT_EQ(d.stats.common_parts, options.keep_alignments ? 8u : 7u);
+    for (const char* name : {"narrow", "wide"}) {
+      for (const char* cage : {"rail", "stretcher"}) {
+        const UnmatchedCage* u = unmatched(d, name, cage);
+        ASSERT_NE(u, nullptr) << name << " " << cage;
+        EXPECT_EQ(u->reason, UnmatchedReason::BreaksSemantics) << u->message;
+        EXPECT_NE(u->message.find("would break a contact"), std::string::npos) << u->message;
+      }
+      const UnmatchedCage* top = unmatched(d, name, "top");
+      if (options.keep_alignments) {
+        ASSERT_NE(top, nullptr) << name;
+        EXPECT_EQ(top->reason, UnmatchedReason::BreaksAlignment) << top->message;
+        EXPECT_NE(top->message.find("would break the flush plane"), std::string::npos) << top->message;
+      } else {
+        EXPECT_EQ(top, nullptr) << name;
+      }
     }
-    EXPECT_EQ(unmatched(d, name, "top"), nullptr) << name;
   }
 }
 

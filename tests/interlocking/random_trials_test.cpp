@@ -344,8 +344,11 @@ TEST(RandomTrials, B1IsAlmostNeverCompatibleOnStepLadderChair) {
   for (std::size_t h = 0; h < c.size(); ++h) EXPECT_NE(c[h], 0) << "half joint " << h;
 }
 
+// bed_cot_desk is not among them since its co-decomposition shares the bed's platform pieces
+// (remainder splits): one of its joint subgraphs then has no compatible choice, which the planner
+// resolves by association breaks and B2 cannot.
 TEST(RandomTrials, B2IsAlwaysCompatibleWhereEverySubgraphHasASolution) {
-  for (const char* name : {"step_ladder_chair", "bed_cot_desk", "ladder_stool_hand_truck"}) {
+  for (const char* name : {"step_ladder_chair", "office_boxes", "ladder_stool_hand_truck"}) {
     const Experiment& e = experiment(name);
     bool feasible = true;
     for (const JointSubgraph& s : e.model.subgraphs) feasible = feasible && s.directions() > 0;
@@ -367,9 +370,10 @@ TEST(RandomTrials, B2IsAlwaysCompatibleWhereEverySubgraphHasASolution) {
 }
 
 // The fast checker against the general analyzer on random B2 plans of the real experiments
-// (most get stuck or fail to interlock, which is where a shortcut in the checker would show).
+// (most get stuck or fail to interlock, which is where a shortcut in the checker would show);
+// experiments whose every subgraph has a solution to draw from (not bed_cot_desk, see above).
 TEST(RandomTrials, CheckerAgreesWithTheAnalyzerOnRandomPlans) {
-  for (const char* name : {"step_ladder_chair", "bed_cot_desk", "ladder_stool_hand_truck", "bookshelves"}) {
+  for (const char* name : {"step_ladder_chair", "office_boxes", "ladder_stool_hand_truck", "bookshelves"}) {
     const Experiment& e = experiment(name);
     std::mt19937_64 rng(11);
     std::vector<DirectionCode> plan(e.model.half_joints.size(), kUnassigned);

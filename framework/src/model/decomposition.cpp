@@ -43,6 +43,8 @@ std::string_view to_string(UnmatchedReason reason) {
       return "different_substructure";
     case UnmatchedReason::PartnersTaken:
       return "partners_taken";
+    case UnmatchedReason::BreaksAlignment:
+      return "breaks_alignment";
     case UnmatchedReason::NoOtherDesign:
       return "no_other_design";
   }
@@ -295,6 +297,55 @@ std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, 
     });
   }
   return out;
+}
+
+std::vector<std::string> lost_alignments(const Decomposition& d, const CageSet& input, const SemanticsSet& semantics) {
+  std::vector<std::string> problems;
+  const std::size_t n = std::min({d.designs.size(), input.designs.size(), semantics.designs.size()});
+  for (std::size_t di = 0; di < n; ++di) {
+    const DecomposedDesign& design = d.designs[di];
+    const DesignCages& in = input.designs[di];
+    // The face of input cage `c` on the side of `normal`: of the input box, or the extreme of
+    // its pieces now (nullopt when it has none).
+    const auto face_of = [&](CageId c, Direction normal, bool now) -> std::optional<Length> {
+      const int ax = axis(normal);
+      const bool high = sign(normal) > 0;
+      if (!now) return high ? in.cage(c).box.max[ax] : in.cage(c).box.min[ax];
+      std::optional<Length> at;
+      for (const DecomposedCage& piece : design.cages) {
+        if (piece.extra || piece.origin != c) continue;
+        const Length f = high ? piece.box.max[ax] : piece.box.min[ax];
+        at = at ? (high ? std::max(*at, f) : std::min(*at, f)) : f;
+      }
+      return at;
+    };
+    const auto judge = [&](const FacePlane& plane, const std::vector<CageId>& cages, const std::string& what) {
+      std::optional<Length> before;
+      std::optional<Length> after;
+      bool was_flat = true;
+      bool is_flat = true;
+      std::string names;
+      for (CageId c : cages) {
+        const std::optional<Length> b = face_of(c, plane.normal, false);
+        const std::optional<Length> a = face_of(c, plane.normal, true);
+        if (before && b != before) was_flat = false;
+        if (after && a != after) is_flat = false;
+        before = before ? before : b;
+        after = after ? after : a;
+        names += (names.empty() ? "'" : ", '") + in.cage(c).label + "'";
+      }
+      if (was_flat && !is_flat) {
+        problems.push_back(design_ref(design) + ": the " + what + " of " + names + " (" + plane.describe() +
+                           ") is lost");
+      }
+    };
+    const DesignSemantics& sem = semantics.designs[di];
+    for (const Alignment& a : sem.alignments) judge(a.plane, a.cages, "alignment");
+    for (const FlushContact& f : sem.flush_contacts) {
+      for (const FacePlane& plane : f.planes) judge(plane, {f.a, f.b}, "flush plane");
+    }
+  }
+  return problems;
 }
 
 std::size_t copies_needed(const Decomposition& d, PartId part) {

@@ -62,6 +62,8 @@ engine::Params to_params(const BipartiteDecomposer::Options& o, const CageSet& c
   p.split = o.split;
   p.max_split_pieces = o.max_split_pieces;
   p.partial_splits = o.partial_splits;
+  p.remainder_splits = o.remainder_splits;
+  p.keep_alignments = o.keep_alignments;
   p.selection_power = o.selection_power;
   p.keep_floor = o.keep_floor;
   p.merge_joints = o.merge_joints;
@@ -122,6 +124,12 @@ const config::Schema<BipartiteDecomposer::Options>& BipartiteDecomposer::schema(
         .le(8);
     s.field("partial_splits", &Options::partial_splits,
             "also split off part of a cage, the rest keeping a part of its own (kept when Eq. 2 improves)");
+    s.field("remainder_splits", &Options::remainder_splits,
+            "cut a length off an unmatched cage at least twice as long as a cage of another design with exactly "
+            "its cross-section, the rest a piece of its own (kept when Eq. 2 improves without adding a part)");
+    s.field("keep_alignments", &Options::keep_alignments,
+            "refuse a resize or move that takes faces off a plane they share in the input (alignments, flush "
+            "contacts); false: keep them only where possible");
     s.field("selection_power", &Options::selection_power,
             "draw candidates with probability ~ score^this (1: proportional)")
         .ge(0)

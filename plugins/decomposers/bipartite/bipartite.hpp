@@ -25,8 +25,12 @@
 ///    whole class (cages already corresponded in other designs) are resized together;
 ///    neighbours are moved (pushed or pulled along, flush faces follow) to keep every contact;
 ///    a pair that would overlap, lose a contact, lift a cage off the floor (`keep_floor`) or
-///    move a cage more than `max_move` is discarded. An edge of a pair's bipartite graph
-///    exists only for an exact match.
+///    move a cage more than `max_move` is discarded. With `keep_alignments` (the default) so is
+///    a pair that would take faces off a plane they share in the input (an alignment or a flush
+///    contact of the semantics), after trying to keep it by stretching the cages left behind on
+///    the plane alike (beyond the paper: a back as tall as the uprights beside it grows with
+///    them, within alpha, when it is shared with no other design yet); such a cage is reported
+///    as breaks_alignment. An edge of a pair's bipartite graph exists only for an exact match.
 /// 4. Splits: an unmatched cage Q that a stack of two or more cages of another design
 ///    resembles (cages touching face to face along one axis, each contact between compatible
 ///    faces by a 2D Eq. 1; the stack's faces against Q's across each of Q's axes, two in-plane
@@ -41,7 +45,12 @@
 ///    their summed length when alpha allows; a Q already corresponded is cut with its whole
 ///    class alike, and Q's symmetry partners are cut alike (mirrored) and their pieces matched
 ///    with the most similar cages that accept them. This recovers boards the mesh union fused.
-///    A shrinking cage lets the neighbours standing on the strip it gives up slide beside it.
+///    A shrinking cage lets the neighbours standing on the strip it gives up slide beside it
+///    (giving up the flush planes of the contact it remakes). And with `remainder_splits` (the
+///    default; beyond the paper, which cut BED's large panel by hand): an unmatched cage at
+///    least twice as long as a cage of another design with exactly its cross-section has that
+///    length cut off and matched, the rest staying a piece that later steps may match or cut
+///    again (recursive splitting), kept when Eq. 2 improves without adding a common part.
 ///    Then back to step 3 until nothing changes.
 /// The `keep` runs with the best Eq. 2 objective (weights `weights`), distinct from each other,
 /// are kept (equal objectives: the run whose corresponded cages lie most alike in their designs
@@ -102,6 +111,18 @@ class BipartiteDecomposer : public pipeline::Stage {
     /// Also try splits that leave part of the cage as a piece of its own (beyond the paper);
     /// such a split is kept only when Eq. 2 improves without adding a common part.
     bool partial_splits = false;
+    /// Also cut a length off an unmatched cage at least twice as long as a cage of another
+    /// design whose cross-section it has exactly, matching the piece with that cage and leaving
+    /// the rest a piece of its own, which may be cut again (recursive splitting of a large
+    /// panel, which the paper did by hand for BED); kept only when Eq. 2 improves without adding
+    /// a common part (beyond the paper).
+    bool remainder_splits = true;
+    /// Refuse any resize or move (of step 3, of a split, of post-processing) that takes faces off
+    /// a plane they share in the input: an alignment of cages apart or the flush faces of a
+    /// contact (paper Fig. 5 (c), step 3: "enforce the contact and alignment constraints"); a
+    /// cage left unmatched for it is reported as breaks_alignment. False: alignments are kept
+    /// only where the edit can, an edit losing one is merely dearer.
+    bool keep_alignments = true;
     /// Candidates are drawn with probability proportional to score^selection_power (1: the
     /// paper's proportional draw; larger: greedier).
     double selection_power = 1.0;

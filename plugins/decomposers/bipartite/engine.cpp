@@ -9,6 +9,7 @@
 #include "engine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -67,9 +68,11 @@ std::uint64_t pair_key(int d1, int p1, int d2, int p2) {
 
 int priority(FailKind k) { return static_cast<int>(k); }
 
-void record(RunState& state, int d, int p, FailKind kind, int od, int op, double value) {
+// `plane_design` and `plane` name the input plane group a BreaksAlignment failure would break.
+void record(RunState& state, int d, int p, FailKind kind, int od, int op, double value, int plane_design = -1,
+            int plane = -1) {
   Failure& f = state.failures[static_cast<std::size_t>(d)][static_cast<std::size_t>(p)];
-  if (priority(kind) > priority(f.kind)) f = Failure{kind, od, op, value};
+  if (priority(kind) > priority(f.kind)) f = Failure{kind, od, op, value, plane_design, plane};
 }
 
 // A candidate correspondence of steps 1 and 3.
@@ -330,8 +333,11 @@ class Runner {
     // The axis the members are stacked across in their design.
     int k = 0;
     // A guided split (beyond the paper): the members need not touch each other; axes[m] is the
-    // axis of member m's design along which it lies over Q's `ax`.
+    // axis of member m's design along which it lies over Q's `ax`. A remainder split is partial
+    // with one member and its axis.
     std::vector<int> axes;
+    bool guided() const { return !axes.empty() && !partial; }
+    bool remainder() const { return !axes.empty() && partial; }
     std::vector<int> key() const {
       std::vector<int> k{d, q, ax, (partial ? 1 : 0) + (axes.empty() ? 0 : 2)};
       std::vector<std::pair<int, int>> m = members;
@@ -443,8 +449,26 @@ class Runner {
       }
     }
     guided_candidates(out);
+    if (params_.remainder_splits) remainder_candidates(out);
+    // max_split_pieces bounds the pieces of one input cage over all its cuts: a piece left
+    // unmatched by a remainder split may be cut again by any kind of split.
+    std::vector<std::vector<int>> pieces_of_origin(static_cast<std::size_t>(n_));
+    for (int d = 0; d < n_; ++d) {
+      auto& count = pieces_of_origin[static_cast<std::size_t>(d)];
+      count.assign(problem_.cages().designs[static_cast<std::size_t>(d)].cages.size(), 0);
+      for (int p : design(d).alive()) {
+        if (piece(d, p).origin >= 0) ++count[static_cast<std::size_t>(piece(d, p).origin)];
+      }
+    }
     out.erase(std::remove_if(out.begin(), out.end(),
                              [&](const SplitCandidate& c) {
+                               const int origin = piece(c.d, c.q).origin;
+                               const int made = static_cast<int>(c.members.size()) + (c.partial ? 1 : 0);
+                               if (origin >= 0 &&
+                                   pieces_of_origin[static_cast<std::size_t>(c.d)][static_cast<std::size_t>(origin)] +
+                                           made - 1 >
+                                       max_pieces)
+                                 return true;
                                const auto k = c.key();
                                return std::find(state_.failed_splits.begin(), state_.failed_splits.end(), k) !=
                                       state_.failed_splits.end();
@@ -554,6 +578,55 @@ class Runner {
     }
   }
 
+  // Remainder splits (beyond the paper, whose BED needed its large panel cut in two by hand,
+  // section 7): an unmatched cage Q and a cage R of another design with exactly Q's
+  // cross-section across one of Q's axes and at most half Q's length along it: a length of
+  // R's is cut off Q (at either end) and matched with R, the rest staying a piece of its own,
+  // which later steps may match or cut again (recursively, up to max_split_pieces pieces of one
+  // input cage: see split_candidates). Kept only when Eq. 2 improves without adding a common
+  // part.
+  //
+  // Why this and not partial_splits made the default: a partial split accepts any stack of
+  // cages covering part of Q within sigma, so its pieces are matched by resizing; as every
+  // piece matched into a class that other designs share raises C1 by more than it raises C2,
+  // Eq. 2 then rewards nibbling a board into strips resized to whatever they resemble (BED's
+  // headboard cut into four pieces, 29% resize in total). Here a piece is cut to an exact
+  // partner (no resize, so no neighbour moves and no alignment at stake), and only from a cage
+  // at least twice as long, so the rest is no sliver but a board at least as large as the
+  // piece: the "large cage" split of section 4, told by the sizes alone.
+  void remainder_candidates(std::vector<SplitCandidate>& out) {
+    for (int d = 0; d < n_; ++d) {
+      for (int q : design(d).alive()) {
+        const Piece& qp = piece(d, q);
+        if (qp.extra || qp.origin < 0 || cls(d, q).members.size() != 1) continue;
+        const Vec3i qs = qp.box.size();
+        for (int ax = 0; ax < 3; ++ax) {
+          const int u = ax == 0 ? 1 : 0;
+          const int v = ax == 2 ? 1 : 2;
+          for (int e = 0; e < n_; ++e) {
+            if (e == d) continue;
+            for (int r : design(e).alive()) {
+              if (piece(e, r).extra) continue;
+              const PartClass& rc = cls(e, r);
+              if (problem_.conflict(rc.designs, std::uint64_t{1} << d)) continue;
+              const Vec3i rs = piece(e, r).box.size();
+              for (int k = 0; k < 3; ++k) {
+                const int k1 = k == 0 ? 1 : 0;
+                const int k2 = k == 2 ? 1 : 2;
+                const bool same_section =
+                    (rs[k1] == qs[u] && rs[k2] == qs[v]) || (rs[k1] == qs[v] && rs[k2] == qs[u]);
+                if (!same_section || 2 * rs[k] > qs[ax]) continue;
+                // Drawn by how many designs the piece would join (what it adds to C1).
+                const double score = static_cast<double>(std::popcount(rc.designs)) / static_cast<double>(n_ - 1);
+                out.push_back(SplitCandidate{d, q, ax, {{e, r}}, true, score, k, {k}});
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
   // A point of design e in design d's frame through their step-1 alignment (unchanged when the
   // pair was never aligned).
   std::array<double, 3> into_design(int d, int e, const std::array<double, 3>& p) const {
@@ -628,7 +701,7 @@ class Runner {
     // symmetric pair of fused boards stays symmetric and keeps its contacts; each of their
     // pieces is then matched with the most similar cage of another design that accepts it.
     std::vector<std::pair<int, bool>> partners;
-    if (!c.axes.empty() && piece(c.d, c.q).group >= 0) {
+    if (c.guided() && piece(c.d, c.q).group >= 0) {
       const Piece& qp = piece(c.d, c.q);
       for (int p : design(c.d).alive()) {
         const Piece& pp = piece(c.d, p);
@@ -666,7 +739,7 @@ class Runner {
       }
       // A guided split first brings Q (with its symmetry partners) to the members' summed
       // length when that is within alpha of its reference, so that the cuts are exact.
-      if (!c.axes.empty() && qclass.members.size() == 1) {
+      if (c.guided() && qclass.members.size() == 1) {
         Length total = 0;
         for (const auto& m : members) total += piece(m.first, m.second).box.size()[member_axis(c, m)];
         Vec3i want = piece(c.d, c.q).box.size();
@@ -777,16 +850,29 @@ class Runner {
       const bool full =
           !c.partial && matched == members.size() && others_matched == others_total && partners_ok;
       bool keep = full;
-      if (!keep && params_.partial_splits && matched > 0) {
+      if (!keep && (params_.partial_splits || c.remainder()) && matched > 0) {
         const Terms after = terms(problem_, state_);
         keep = after.objective > before.objective + 1e-9 && after.parts <= before.parts;
       }
-      if (keep) return true;
+      if (keep && within_alpha()) return true;
       state_ = snapshot;
     }
     const auto& first = c.members.front();
     record(state_, c.d, c.q, FailKind::DifferentSubstructure, first.first, first.second, c.score);
     return false;
+  }
+
+  // Whether every cage is within alpha of its reference. Cutting a cage that was resized before
+  // hands each piece the part of the reference on its side of the cut, so a piece at the grown
+  // end may be changed by more than alpha although nothing resized it since (step 3 checks a
+  // piece only when it resizes it).
+  bool within_alpha() const {
+    for (const DesignState& ds : state_.designs) {
+      for (const Piece& p : ds.pieces) {
+        if (p.alive && !p.extra && relative_change(p.box, p.ref) > params_.alpha + 1e-12) return false;
+      }
+    }
+    return true;
   }
 
   // Step 4: draw split candidates by score until one succeeds, full splits before partial ones.
@@ -927,13 +1013,14 @@ Problem::Problem(const CageSet& cages, const SemanticsSet& semantics, Params par
         }
       }
       for (const Alignment& a : sem->alignments) {
-        PlaneGroup g{a.plane.normal, {}};
+        PlaneGroup g{a.plane.normal, {}, true, false};
         for (CageId c : a.cages) g.pieces.push_back(static_cast<int>(c.value));
         ds.planes.push_back(std::move(g));
       }
       for (const FlushContact& f : sem->flush_contacts) {
         for (const FacePlane& plane : f.planes) {
-          ds.planes.push_back(PlaneGroup{plane.normal, {static_cast<int>(f.a.value), static_cast<int>(f.b.value)}});
+          ds.planes.push_back(
+              PlaneGroup{plane.normal, {static_cast<int>(f.a.value), static_cast<int>(f.b.value)}, true, true});
         }
       }
     }
@@ -1061,6 +1148,8 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
   std::stable_sort(targets.begin(), targets.end(), [](const Target& x, const Target& y) { return x.cost < y.cost; });
 
   FailKind reason = FailKind::None;
+  int reason_design = -1;
+  int reason_plane = -1;
   for (const Target& tg : targets) {
     std::vector<std::pair<int, Edit>> edits;
     bool ok = true;
@@ -1074,7 +1163,11 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
         if (pc.box.size() == ws) continue;
         Edit e = resize_edit(problem, state, m.design, m.piece, ws);
         if (e.fail != FailKind::None) {
-          if (priority(e.fail) > priority(reason)) reason = e.fail;
+          if (priority(e.fail) > priority(reason)) {
+            reason = e.fail;
+            reason_design = m.design;
+            reason_plane = e.broken_plane;
+          }
           ok = false;
           break;
         }
@@ -1105,8 +1198,8 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
     return true;
   }
   const FailKind kind = reason == FailKind::None ? FailKind::BreaksSemantics : reason;
-  record(state, d1, p1, kind, d2, p2, least_worst);
-  record(state, d2, p2, kind, d1, p1, least_worst);
+  record(state, d1, p1, kind, d2, p2, least_worst, reason_design, reason_plane);
+  record(state, d2, p2, kind, d1, p1, least_worst, reason_design, reason_plane);
   return false;
 }
 

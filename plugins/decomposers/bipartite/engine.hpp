@@ -48,6 +48,13 @@ struct Params {
   int max_split_pieces = 3;
   /// Splits that leave part of the cage as a piece of its own (kept when Eq. 2 improves).
   bool partial_splits = false;
+  /// Remainder splits: a length cut off an unmatched cage at least twice as long as a cage of
+  /// another design with exactly its cross-section, the rest a piece of its own (kept when Eq. 2
+  /// improves without adding a common part).
+  bool remainder_splits = true;
+  /// An edit that takes faces off a plane they share in the input (an alignment or a flush
+  /// contact) is refused; when false it is only dearer than one that keeps them.
+  bool keep_alignments = true;
   /// Candidates are drawn with probability proportional to score^selection_power.
   double selection_power = 1.0;
   /// Cages standing on the floor (lowest z of the design) must stay on it.
@@ -81,6 +88,9 @@ enum class FailKind : std::uint8_t {
   ResizeTooLarge,
   /// Every resize would overlap, lose a contact, leave the floor or move a cage too far.
   BreaksSemantics,
+  /// A resize would keep the contacts but take faces off a plane they share in the input
+  /// (Params::keep_alignments).
+  BreaksAlignment,
 };
 
 /// One cage of a design during a run: an input cage, a piece of a split, or an extra part.
@@ -116,12 +126,35 @@ struct Piece {
   Vec3i moved;
 };
 
-/// Faces that should stay on one plane (an alignment or a flush contact of the input).
+/// A face of a piece: the piece and the face's outward normal.
+struct PieceFace {
+  /// The piece.
+  int piece = -1;
+  /// The face's outward normal.
+  Direction normal = Direction::PosX;
+};
+
+/// Faces that should stay on one plane: an alignment or a flush contact of the input (kept
+/// when Params::keep_alignments), or the faces of two pieces cut from one board (kept where
+/// an edit can).
 struct PlaneGroup {
   /// The faces' outward normal.
   Direction normal = Direction::PosX;
   /// The pieces (alive ones are checked).
   std::vector<int> pieces;
+  /// From the input's semantics (an alignment or a flush contact), not from a cut.
+  bool input = false;
+  /// The flush plane of one contact (two pieces touching), not an alignment of cages apart.
+  bool flush = false;
+
+  /// The coordinate of the group's face of `piece` (its box, or `box` in its place); nullopt
+  /// for a dead piece.
+  std::optional<Length> face_at(const Piece& piece, const Box* box = nullptr) const;
+  /// Whether the alive members of `all` in the group have their faces on one plane (with
+  /// `boxes`, indexed like `all`, in place of the pieces' own boxes), not counting the faces in
+  /// `ignored` when given.
+  bool coplanar(const std::vector<Piece>& all, const std::vector<Box>* boxes = nullptr,
+                const std::vector<PieceFace>* ignored = nullptr) const;
 };
 
 /// A face contact of a piece, as seen from it.
@@ -182,6 +215,11 @@ struct Failure {
   int piece = -1;
   /// A number for the message: the resize needed, or a split's score.
   double value = 0.0;
+  /// For BreaksAlignment: the design whose plane group would break, and the group (index into
+  /// its DesignState::planes); -1 otherwise.
+  int plane_design = -1;
+  /// See plane_design.
+  int plane = -1;
 };
 
 /// How design j is laid over design i after step 1: p_i = Rz^turns (p_j - cb) + ca.
@@ -371,20 +409,28 @@ struct Edit {
   double cost = 0.0;
   /// Why it is impossible (None when possible).
   FailKind fail = FailKind::None;
+  /// For BreaksAlignment: the first input plane group (index into DesignState::planes) the edit
+  /// would break; -1 otherwise.
+  int broken_plane = -1;
 };
 
 /// The pieces `changes` given new boxes (a piece keeping its size is moved, one changing size
 /// is resized), with every other piece moved as needed to keep the required contacts: a piece
 /// touching a moving face is pushed or pulled with it, and (when `follow_flush`) a piece flush
 /// with a moving face follows it. Checks: no overlap, required contacts kept, cages on the floor
-/// stay there, translations within max_move, resized pieces within alpha of their reference.
-/// With `given_apart`, two pieces both in `changes` may move apart (a contact between them is
-/// then only checked when it is a required one).
+/// stay there, translations within max_move, resized pieces within alpha of their reference,
+/// and (when keep_alignments) every input plane group that is co-planar before stays so.
+/// With `remade` (the caller is remaking the contacts between the pieces it gives), two pieces
+/// both in `changes` may move apart (a contact between them is then only checked when it is a
+/// required one), the flush planes of a contact between two of them are not kept, and neither
+/// are the input planes of the faces listed in `remade`.
 Edit propose_edit(const Problem& problem, const DesignState& design, int design_index,
-                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush, bool given_apart = false);
+                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush,
+                  const std::vector<PieceFace>* remade = nullptr);
 
-/// Resizes `piece` to `size` (and its symmetry partners with it, mirrored), trying every
-/// anchoring of the changed sides and keeping the cheapest valid edit.
+/// Resizes `piece` to `size` (and its symmetry partners with it, mirrored, and with
+/// keep_alignments its aligned twins alike: see the .cpp), trying every anchoring of the
+/// changed sides and keeping the cheapest valid edit.
 Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
 
 /// Applies an edit (boxes, references of moved pieces, moves, singleton class sizes, touches).

@@ -18,26 +18,6 @@ Length face(const Box& b, int ax, int side) { return side ? b.max[ax] : b.min[ax
 
 Length abs_length(Length v) { return v < 0 ? -v : v; }
 
-// Whether the alive members of a plane group still have their faces on one plane.
-bool coplanar(const PlaneGroup& g, const std::vector<Piece>& pieces, const std::vector<Box>* boxes) {
-  const int ax = axis(g.normal);
-  const int side = sign(g.normal) > 0 ? 1 : 0;
-  bool first = true;
-  Length at = 0;
-  for (int p : g.pieces) {
-    if (!pieces[static_cast<std::size_t>(p)].alive) continue;
-    const Box& b = boxes ? (*boxes)[static_cast<std::size_t>(p)] : pieces[static_cast<std::size_t>(p)].box;
-    const Length c = face(b, ax, side);
-    if (first) {
-      at = c;
-      first = false;
-    } else if (c != at) {
-      return false;
-    }
-  }
-  return true;
-}
-
 // The box `old` resized to `size` with each changed axis anchored: 0 keeps the min face, 1 the
 // max face, 2 the centre.
 Box anchored(const Box& old, const Vec3i& size, const std::array<int, 3>& anchor) {
@@ -61,7 +41,39 @@ Box anchored(const Box& old, const Vec3i& size, const std::array<int, 3>& anchor
   return b;
 }
 
+// Anchoring number `combo` (0 .. 3^changed.size() - 1) of the changed axes, in base 3 (see
+// anchored()).
+std::array<int, 3> anchoring(int combo, const std::vector<int>& changed) {
+  std::array<int, 3> anchor{0, 0, 0};
+  for (int ax : changed) {
+    anchor[static_cast<std::size_t>(ax)] = combo % 3;
+    combo /= 3;
+  }
+  return anchor;
+}
+
 }  // namespace
+
+std::optional<Length> PlaneGroup::face_at(const Piece& piece, const Box* box) const {
+  if (!piece.alive) return std::nullopt;
+  return face(box ? *box : piece.box, axis(normal), sign(normal) > 0 ? 1 : 0);
+}
+
+bool PlaneGroup::coplanar(const std::vector<Piece>& all, const std::vector<Box>* boxes,
+                          const std::vector<PieceFace>* ignored) const {
+  std::optional<Length> at;
+  for (int p : pieces) {
+    const std::size_t i = static_cast<std::size_t>(p);
+    if (ignored && std::any_of(ignored->begin(), ignored->end(),
+                               [&](const PieceFace& f) { return f.piece == p && f.normal == normal; }))
+      continue;
+    const std::optional<Length> c = face_at(all[i], boxes ? &(*boxes)[i] : nullptr);
+    if (!c) continue;
+    if (at && *at != *c) return false;
+    at = c;
+  }
+  return true;
+}
 
 void DesignState::refresh_touches() {
   // Cleared rather than reassigned: the inner vectors keep their capacity across the many
@@ -89,7 +101,9 @@ std::vector<int> DesignState::alive() const {
 }
 
 Edit propose_edit(const Problem& problem, const DesignState& design, int design_index,
-                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush, bool given_apart) {
+                  const std::vector<std::pair<int, Box>>& changes, bool follow_flush,
+                  const std::vector<PieceFace>* remade) {
+  const bool given_apart = remade != nullptr;
   const std::vector<Piece>& pieces = design.pieces;
   const std::size_t n = pieces.size();
   // Per-thread scratch: an edit is proposed thousands of times per run, and the runs go on
@@ -230,18 +244,36 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
       return edit;
     }
   }
-  // Alignments are kept where the edit can (flush faces follow), but losing one is not a
-  // reason to refuse: it only makes this edit dearer than one that keeps it.
+  // Paper step 3 moves neighbours "to enforce the contact and alignment constraints": with
+  // keep_alignments an input plane group the edit takes apart refuses the edit, as a lost
+  // contact does (the correspondence asking for it is discarded). A group only checks what the
+  // edit touches and what was co-planar before (with a semantics tolerance a group may start
+  // uneven; it is then not held). The faces of two pieces of one cut board are not an input
+  // alignment: losing their plane only makes the edit dearer, so that the pieces of a board may
+  // still match boards of different thicknesses. Nor are the planes of a contact the caller is
+  // remaking (a neighbour slid off a shrinking board to stand beside it): the flush planes of
+  // the two, and the neighbour's face that rested on the board, whose plane with other cages
+  // standing on that board was the board's doing.
   std::size_t broken = 0;
-  for (const PlaneGroup& g : design.planes) {
+  for (std::size_t gi = 0; gi < design.planes.size(); ++gi) {
+    const PlaneGroup& g = design.planes[gi];
     bool involved = false;
+    bool all_given = true;
     for (int p : g.pieces) {
-      if (state[static_cast<std::size_t>(p)]) {
-        involved = true;
-        break;
-      }
+      const std::uint8_t s = state[static_cast<std::size_t>(p)];
+      involved = involved || s != 0;
+      all_given = all_given && s == 1;
     }
-    if (involved && coplanar(g, pieces, nullptr) && !coplanar(g, pieces, &nb)) ++broken;
+    if (!involved || !g.coplanar(pieces) || g.coplanar(pieces, &nb, remade)) continue;
+    const bool remade = given_apart && g.flush && all_given;
+    if (params.keep_alignments && g.input && !remade) {
+      edit.fail = FailKind::BreaksAlignment;
+      edit.broken_plane = static_cast<int>(gi);
+      // The boxes as proposed, for a caller that repairs the alignment (resize_edit).
+      for (int p : touched) edit.boxes.emplace_back(p, nb[static_cast<std::size_t>(p)]);
+      return edit;
+    }
+    ++broken;
   }
   cost += static_cast<double>(broken) * static_cast<double>(problem.extent(design_index));
 
@@ -250,6 +282,64 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
   for (int p : touched) edit.boxes.emplace_back(p, nb[static_cast<std::size_t>(p)]);
   return edit;
 }
+
+namespace {
+
+// How many times resize_edit stretches lagging cages to repair one anchoring's alignments.
+constexpr int kAlignRepairRounds = 4;
+
+// Beyond the paper, with keep_alignments: `failed` (a proposal of `changes` that would break
+// the input plane group failed.broken_plane) repaired by stretching the group's lagging cages.
+// The group's faces that the edit moves all land on one new plane; each member whose face the
+// edit leaves behind, untouched by it and shared with no other design, is given a box with that
+// face on the new plane (the opposite face kept), appended to `changes`. So a back as tall as
+// the uprights beside it grows with them, as the paper resizes a symmetry group together,
+// rather than the first resize of either being refused although matching both (each needing
+// the same resize) keeps the alignment. The stretch is a resize like any other (within alpha
+// of its reference, counted in C3). False when the group cannot be repaired so.
+bool align_followers(const RunState& state, int design_index, const Edit& failed,
+                     std::vector<std::pair<int, Box>>& changes) {
+  const DesignState& design = state.designs[static_cast<std::size_t>(design_index)];
+  if (failed.broken_plane < 0) return false;
+  const PlaneGroup& g = design.planes[static_cast<std::size_t>(failed.broken_plane)];
+  const int ax = axis(g.normal);
+  const int side = sign(g.normal) > 0 ? 1 : 0;
+  const auto proposed = [&](int p) -> const Box* {
+    for (const auto& [q, box] : failed.boxes) {
+      if (q == p) return &box;
+    }
+    return nullptr;
+  };
+  std::optional<Length> target;
+  std::vector<int> lagging;
+  for (int p : g.pieces) {
+    const Piece& pc = design.pieces[static_cast<std::size_t>(p)];
+    if (!pc.alive) continue;
+    const Box* now = proposed(p);
+    const Length at = face(now ? *now : pc.box, ax, side);
+    if (now && at != face(pc.box, ax, side)) {
+      if (target && *target != at) return false;
+      target = at;
+    } else if (now) {
+      // Touched by the edit but its face stays: moved across, or given as it is.
+      return false;
+    } else {
+      lagging.push_back(p);
+    }
+  }
+  if (!target || lagging.empty()) return false;
+  for (int p : lagging) {
+    const Piece& pc = design.pieces[static_cast<std::size_t>(p)];
+    if (pc.extra || state.classes[static_cast<std::size_t>(pc.cls)].members.size() > 1) return false;
+    Box stretched = pc.box;
+    (side ? stretched.max : stretched.min)[ax] = *target;
+    if (!stretched.is_proper()) return false;
+    changes.emplace_back(p, stretched);
+  }
+  return true;
+}
+
+}  // namespace
 
 Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size) {
   const DesignState& design = state.designs[static_cast<std::size_t>(design_index)];
@@ -296,13 +386,28 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
   best.fail = FailKind::BreaksSemantics;
   best.cost = std::numeric_limits<double>::infinity();
   FailKind worst = FailKind::None;
-  for (int combo = 0; combo < combos; ++combo) {
-    std::array<int, 3> anchor{0, 0, 0};
-    int rest = combo;
-    for (int ax : changed) {
-      anchor[static_cast<std::size_t>(ax)] = rest % 3;
-      rest /= 3;
+  int worst_plane = -1;
+  // The strongest failure of the anchorings tried, with the plane it would break (for the
+  // report of unmatched cages).
+  const auto note = [&](const Edit& e) {
+    if (static_cast<int>(e.fail) <= static_cast<int>(worst)) return;
+    worst = e.fail;
+    worst_plane = e.broken_plane;
+  };
+  // propose_edit, and while it would break an input alignment, again with the group's lagging
+  // cages stretched to the plane (see align_followers); the first failure is noted.
+  const auto attempt = [&](std::vector<std::pair<int, Box>> changes, bool follow,
+                           const std::vector<PieceFace>* remade) {
+    Edit e = propose_edit(problem, design, design_index, changes, follow, remade);
+    if (e.fail != FailKind::None) note(e);
+    for (int round = 0; round < kAlignRepairRounds && e.fail == FailKind::BreaksAlignment; ++round) {
+      if (!align_followers(state, design_index, e, changes)) break;
+      e = propose_edit(problem, design, design_index, changes, follow, remade);
     }
+    return e;
+  };
+  for (int combo = 0; combo < combos; ++combo) {
+    const std::array<int, 3> anchor = anchoring(combo, changed);
     std::vector<std::pair<int, Box>> changes;
     changes.emplace_back(piece, anchored(pc.box, size, anchor));
     for (const Partner& partner : partners) {
@@ -321,12 +426,11 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
       changes.emplace_back(partner.piece, anchored(ob, size, mirrored));
     }
     for (int follow = 1; follow >= 0; --follow) {
-      Edit e = propose_edit(problem, design, design_index, changes, follow == 1);
+      Edit e = attempt(changes, follow == 1, nullptr);
       if (e.fail == FailKind::None) {
         if (e.cost < best.cost) best = std::move(e);
         break;
       }
-      if (static_cast<int>(e.fail) > static_cast<int>(worst)) worst = e.fail;
     }
   }
   // Beyond the paper: a cage that shrinks (on every changed axis) and carries neighbours on the
@@ -338,15 +442,11 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
   for (int ax : changed) shrinks = shrinks && size[ax] < pc.box.size()[ax];
   if (shrinks && best.cost == std::numeric_limits<double>::infinity()) {
     for (int combo = 0; combo < combos; ++combo) {
-      std::array<int, 3> anchor{0, 0, 0};
-      int rest = combo;
-      for (int ax : changed) {
-        anchor[static_cast<std::size_t>(ax)] = rest % 3;
-        rest /= 3;
-      }
-      const Box nb = anchored(pc.box, size, anchor);
+      const Box nb = anchored(pc.box, size, anchoring(combo, changed));
       std::vector<std::pair<int, Box>> changes;
       changes.emplace_back(piece, nb);
+      // The slid neighbours' faces that rested on the piece (see propose_edit).
+      std::vector<PieceFace> remade;
       bool any = false;
       for (const Touch& t : design.touches[static_cast<std::size_t>(piece)]) {
         const int b = axis(t.normal);
@@ -368,11 +468,12 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
         moved.min[b] += by;
         moved.max[b] += by;
         changes.emplace_back(t.other, moved);
+        remade.push_back(PieceFace{t.other, opposite(t.normal)});
         any = true;
       }
       if (!any) continue;
       for (int follow = 1; follow >= 0; --follow) {
-        Edit e = propose_edit(problem, design, design_index, changes, follow == 1, true);
+        Edit e = attempt(changes, follow == 1, &remade);
         if (e.fail == FailKind::None) {
           if (e.cost < best.cost) best = std::move(e);
           break;
@@ -382,6 +483,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
   }
   if (best.cost == std::numeric_limits<double>::infinity()) {
     best.fail = worst == FailKind::None ? FailKind::BreaksSemantics : worst;
+    best.broken_plane = best.fail == FailKind::BreaksAlignment ? worst_plane : -1;
     best.boxes.clear();
   }
   return best;

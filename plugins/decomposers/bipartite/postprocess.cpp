@@ -16,6 +16,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "engine.hpp"
@@ -639,24 +640,7 @@ Decomposition build(const Problem& problem, const RunResult& result) {
     // The input's alignments come first in the list (pieces of cuts add theirs after them).
     dd.alignments_total = problem.initial().designs[d].planes.size();
     for (std::size_t gi = 0; gi < dd.alignments_total && gi < ds.planes.size(); ++gi) {
-      const PlaneGroup& g = ds.planes[gi];
-      const int ax = axis(g.normal);
-      const bool max_side = sign(g.normal) > 0;
-      bool first = true;
-      bool same = true;
-      Length at = 0;
-      for (int p : g.pieces) {
-        const Piece& pc = ds.pieces[static_cast<std::size_t>(p)];
-        if (!pc.alive) continue;
-        const Length c = max_side ? pc.box.max[ax] : pc.box.min[ax];
-        if (first) {
-          at = c;
-          first = false;
-        } else if (c != at) {
-          same = false;
-        }
-      }
-      if (same) ++dd.alignments_kept;
+      if (ds.planes[gi].coplanar(ds.pieces)) ++dd.alignments_kept;
     }
     out.designs.push_back(std::move(dd));
   }
@@ -719,6 +703,25 @@ Decomposition build(const Problem& problem, const RunResult& result) {
     }
   }
 
+  // "the alignment of the +z faces of cage_1, cage_2 at 700 mm in cot", from the group's alive
+  // pieces as they end (an enforced group is still co-planar).
+  const auto describe_plane = [&](int d, int plane) -> std::string {
+    if (d < 0 || plane < 0) return "an alignment";
+    const DesignState& ds = s.designs[static_cast<std::size_t>(d)];
+    const PlaneGroup& g = ds.planes[static_cast<std::size_t>(plane)];
+    std::string names;
+    std::optional<Length> at;
+    for (int p : g.pieces) {
+      const std::optional<Length> c = g.face_at(ds.pieces[static_cast<std::size_t>(p)]);
+      if (!c) continue;
+      if (!at) at = c;
+      names += (names.empty() ? "" : ", ") + label(static_cast<std::size_t>(d), p);
+    }
+    const std::string where = at ? " at " + mm(*at) + " mm" : std::string();
+    return std::string(g.flush ? "the flush plane" : "the alignment") + " of the " + std::string(to_string(g.normal)) +
+           " faces of " + names + where + " in " + input.designs[static_cast<std::size_t>(d)].design;
+  };
+
   // Unmatched cages and why (the failure cases of Fig. 19, told apart by what was tried).
   for (std::size_t d = 0; d < n; ++d) {
     const DesignState& ds = s.designs[d];
@@ -772,6 +775,11 @@ Decomposition build(const Problem& problem, const RunResult& result) {
             u.message = who + " is unmatched: a split into cages of " +
                         input.designs[static_cast<std::size_t>(fl.design)].design + " (similarity " +
                         fixed(fl.value, 3) + ") could not be matched piece by piece (different substructure)";
+            break;
+          case FailKind::BreaksAlignment:
+            u.reason = UnmatchedReason::BreaksAlignment;
+            u.message = who + " is unmatched: matching " + partner + " would break " +
+                        describe_plane(fl.plane_design, fl.plane) + " (alignments are kept: keep_alignments)";
             break;
           case FailKind::PartnersTaken:
             u.reason = UnmatchedReason::PartnersTaken;

@@ -38,6 +38,7 @@
 #include "rif/graph/parts_graph.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/model/ids.hpp"
+#include "rif/model/semantics.hpp"
 
 namespace rif {
 
@@ -204,12 +205,15 @@ enum class UnmatchedReason {
   /// Similar cages exist, but every one is already used by a correspondence this design (or
   /// the partner's part) cannot share.
   PartnersTaken,
+  /// Making them equal would take faces off a plane they share in the input (an alignment or
+  /// a flush contact, paper Fig. 5 (c)), and the decomposer keeps alignments.
+  BreaksAlignment,
   /// There is no other design to match against.
   NoOtherDesign,
 };
 
 /// "size_too_different", "resize_too_large", "breaks_semantics", "different_substructure",
-/// "partners_taken", "no_other_design" (as written in decomposition.yaml).
+/// "partners_taken", "breaks_alignment", "no_other_design" (as written in decomposition.yaml).
 std::string_view to_string(UnmatchedReason reason);
 
 /// A cage that ended with a part of its own, and why.
@@ -336,6 +340,15 @@ double relative_change(const Box& box, const Box& reference);
 /// - ids, part lists and pair graphs are consistent (edges exactly between cages of one part).
 /// Each problem is a sentence naming the design and cages.
 std::vector<std::string> check_decomposition(const Decomposition& d, const CageSet& input, double alpha);
+
+/// The alignments and flush planes of the input (paper Fig. 5 (c); `semantics` computed from
+/// `input`, one entry per design in order) that `d` does not keep, one sentence each (empty
+/// when every one is kept). A plane is kept when the input cages on it still have their faces
+/// on one plane, a cut cage's face being the extreme face of the union of its pieces on the
+/// plane's side. Planes whose input faces were not exactly co-planar (semantics computed with a
+/// tolerance) are not judged; extra parts do not count. Independent of how the decomposer kept
+/// them: for tests and checks of any decomposer.
+std::vector<std::string> lost_alignments(const Decomposition& d, const CageSet& input, const SemanticsSet& semantics);
 
 /// How many pieces of `part` must be made: the most cages any one design fills with it (a
 /// design standing alone uses that many at once).

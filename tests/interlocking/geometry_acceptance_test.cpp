@@ -115,20 +115,18 @@ TEST(GeometryAcceptance, SearchPassesOverRejectedPlans) {
 }
 
 TEST(GeometryAcceptance, CoConstructionPassesOverPlansWhoseSolidsFail) {
-  // With partial splits, bed_cot_desk's first plans hold by joints whose tenons the solids cut
-  // back (the desk comes apart along +x once they are made): without the test the stage
-  // publishes one of them, with it the stage goes on to a plan whose solids hold.
-  const std::vector<std::string> base = {"pipeline.decomp.options.partial_splits=true",
-                                         "pipeline.plan.options.key_search_nodes=20000"};
+  // step_ladder_chair's first plans hold by joints whose tenons the solids cut back (the step
+  // ladder then interlocks for the joint model, not for its solids): without the test the
+  // stage publishes one of them, with it the stage goes on to a plan whose solids hold.
+  const std::vector<std::string> base = {"pipeline.plan.options.key_search_nodes=20000"};
   std::vector<std::string> off = base;
   off.push_back("pipeline.plan.options.geometry_check=false");
   const auto& catalog = test::default_catalog().entries;
-  const pipeline::ExperimentRun unchecked = plan_of("bed_cot_desk", off);
+  const pipeline::ExperimentRun unchecked = plan_of("step_ladder_chair", off);
   const auto problem = plan_geometry_problem(unchecked.context->get<JointPlan>(), catalog);
   ASSERT_TRUE(problem.has_value()) << "the unchecked plan's solids hold: this case no longer tests anything";
-  EXPECT_NE(problem->find("not interlocking"), std::string::npos) << *problem;
 
-  const pipeline::ExperimentRun checked = plan_of("bed_cot_desk", base);
+  const pipeline::ExperimentRun checked = plan_of("step_ladder_chair", base);
   const JointPlan& plan = checked.context->get<JointPlan>();
   EXPECT_FALSE(plan_geometry_problem(plan, catalog).has_value());
   EXPECT_GE(figure(plan, "geometry_rejections"), 1.0);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "support/decomposition_fixtures.hpp"
+#include "support/experiments.hpp"
 #include "support/fixtures.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
@@ -279,6 +280,76 @@ TEST(JointGraph, StepLadderAndChairAreConsistent) {
             << m.search.infeasible_subgraphs << ", mean m " << m.search.mean_m << ", mean l " << m.search.mean_l
             << ", log10 space " << m.search.log10_space << ", paper (m=4) " << m.search.log10_paper
             << ", unassociated " << m.search.log10_unassociated << "\n";
+}
+
+// Every instance of every part of `d` turned by every symmetry of its box: the scorer's figures
+// equal those of the turned decomposition's model built from scratch. Returns how many turns
+// were compared.
+std::size_t expect_scorer_matches_rebuilds(const Decomposition& d, const std::vector<JointCatalogEntry>& catalog) {
+  const JointGraphModel model = build_joint_graph(d, catalog);
+  const PoseChangeScorer scorer(model);
+  EXPECT_EQ(scorer.unchanged().infeasible_subgraphs, model.search.infeasible_subgraphs);
+  std::size_t compared = 0;
+  for (std::size_t di = 0; di < d.designs.size(); ++di) {
+    for (const DecomposedCage& cage : d.designs[di].cages) {
+      for (const Rotation& s : model.parts[cage.part.value].symmetries) {
+        Decomposition turned = d;
+        DecomposedCage& c = turned.designs[di].cages[cage.id.value];
+        const Rotation r = c.pose.rotation * s;
+        const Box rotated = r.apply(Box{{0, 0, 0}, turned.parts[c.part.value].size});
+        c.pose = Transform{r, c.box.min - rotated.min};
+        const PoseChangeScore got = scorer.score(turned, c.part);
+        turned.parts[c.part.value].joints = joint_locations_of(turned, c.part);
+        const JointGraphModel want = build_joint_graph(turned, catalog);
+        EXPECT_EQ(got.infeasible_subgraphs, want.search.infeasible_subgraphs) << d.designs[di].design << " " << c.label;
+        EXPECT_NEAR(got.log10_space, want.search.log10_space, 1e-9) << d.designs[di].design << " " << c.label;
+        EXPECT_EQ(got.half_joints, want.half_joints.size()) << d.designs[di].design << " " << c.label;
+        ++compared;
+      }
+    }
+  }
+  return compared;
+}
+
+TEST(JointGraph, PoseChangeScorerMatchesRebuildsOnHandMadeFixtures) {
+  EXPECT_EQ(expect_scorer_matches_rebuilds(two_design_fixture(), {}), 8u + 8u + 8u + 8u + 8u);
+  const plugins::joints::MortiseTenon type(plugins::joints::MortiseTenon::Options{});
+  expect_scorer_matches_rebuilds(two_design_fixture(), {{"joints.mortise_tenon", &type}});
+  Decomposition rail;
+  add_part(rail, 100, 20, 20);
+  add_design(rail, "rail");
+  add_cage(rail, 0, "left", box(0, 0, 0, 100, 20, 20), 0);
+  add_cage(rail, 0, "right", box(100, 0, 0, 200, 20, 20), 0);
+  fill_joints(rail);
+  EXPECT_EQ(expect_scorer_matches_rebuilds(rail, {{"joints.mortise_tenon", &type}}), 16u);
+}
+
+// A part whose contact has no location yet: turning it gives it one, and the connection the
+// model listed as unresolved joins the graph.
+TEST(JointGraph, PoseChangeScorerResolvesTheTurnedPartsContacts) {
+  Decomposition d = two_design_fixture();
+  d.parts[2].joints.clear();  // the foot
+  const JointGraphModel model = build_joint_graph(d);
+  ASSERT_EQ(model.unresolved.size(), 1u);
+  const PoseChangeScore got = PoseChangeScorer(model).score(d, PartId(2));
+  Decomposition fixed = d;
+  fill_joints(fixed);
+  const JointGraphModel want = build_joint_graph(fixed);
+  EXPECT_EQ(got.half_joints, want.half_joints.size());
+  EXPECT_EQ(got.infeasible_subgraphs, want.search.infeasible_subgraphs);
+  EXPECT_NEAR(got.log10_space, want.search.log10_space, 1e-9);
+}
+
+// The paper's experiments with the default catalog, where association breaks are scored: each
+// co-decomposition and its alternatives.
+TEST(JointGraph, PoseChangeScorerMatchesRebuildsOnPaperExperiments) {
+  for (const std::string& name : test::paper_experiments()) {
+    SCOPED_TRACE(name);
+    const test::PlannedExperiment& e = test::experiment_problem(name);
+    EXPECT_GT(expect_scorer_matches_rebuilds(e.decomposition, test::default_catalog().entries), 0u);
+    for (const Decomposition& alternative : e.decomposition.alternatives)
+      expect_scorer_matches_rebuilds(alternative, test::default_catalog().entries);
+  }
 }
 
 }  // namespace

@@ -240,60 +240,66 @@ std::vector<std::string> check_decomposition(const Decomposition& d, const CageS
   return problems;
 }
 
-std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, double merge_iou) {
+std::vector<JointLocation> joint_locations_of(const Decomposition& d, PartId part, double merge_iou) {
   struct Connection {
     Direction face;
     JointLocation::Use use;
   };
-  std::vector<std::vector<Connection>> per_part(d.parts.size());
+  // The part's contacts in (design, cage, neighbour) order, the order the greedy merge below
+  // depends on.
+  std::vector<Connection> connections;
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
     const DecomposedDesign& design = d.designs[di];
     for (const DecomposedCage& c : design.cages) {
-      if (!c.part.valid() || c.part.value >= d.parts.size()) continue;
+      if (c.part != part) continue;
       const Transform to_local = c.pose.inverse();
       for (const DecomposedCage& q : design.cages) {
         if (q.id == c.id) continue;
         const auto contact = face_contact(c.box, q.box);
         if (!contact) continue;
-        Connection conn{
+        connections.push_back(Connection{
             to_local.apply(contact->normal),
-            {DesignId(static_cast<DesignId::value_type>(di)), c.id, q.id, q.part, to_local.apply(contact->rectangle)}};
-        per_part[c.part.value].push_back(conn);
+            {DesignId(static_cast<DesignId::value_type>(di)), c.id, q.id, q.part, to_local.apply(contact->rectangle)}});
       }
     }
   }
-  std::vector<std::vector<JointLocation>> out(d.parts.size());
-  for (std::size_t p = 0; p < d.parts.size(); ++p) {
-    std::vector<JointLocation>& locations = out[p];
-    // Greedy in a fixed order (design, cage, neighbour): each connection joins the first
-    // location on its face that has no connection of its design yet and whose patch it overlaps
-    // enough. Union-find would be order-free but could chain two connections of one design
-    // together through a third, which one half joint cannot serve.
-    for (const Connection& conn : per_part[p]) {
-      const int flat = axis(conn.face);
-      JointLocation* target = nullptr;
-      for (JointLocation& loc : locations) {
-        if (loc.face != conn.face) continue;
-        const bool design_taken = std::any_of(loc.uses.begin(), loc.uses.end(),
-                                              [&](const JointLocation::Use& u) { return u.design == conn.use.design; });
-        if (design_taken) continue;
-        if (patch_iou(loc.region, conn.use.region, flat) >= merge_iou) {
-          target = &loc;
-          break;
-        }
-      }
-      if (target) {
-        target->region = target->region.united(conn.use.region);
-        target->uses.push_back(conn.use);
-      } else {
-        locations.push_back(JointLocation{conn.face, conn.use.region, {conn.use}});
+  std::vector<JointLocation> locations;
+  // Greedy in a fixed order (design, cage, neighbour): each connection joins the first
+  // location on its face that has no connection of its design yet and whose patch it overlaps
+  // enough. Union-find would be order-free but could chain two connections of one design
+  // together through a third, which one half joint cannot serve.
+  for (const Connection& conn : connections) {
+    const int flat = axis(conn.face);
+    JointLocation* target = nullptr;
+    for (JointLocation& loc : locations) {
+      if (loc.face != conn.face) continue;
+      const bool design_taken = std::any_of(loc.uses.begin(), loc.uses.end(),
+                                            [&](const JointLocation::Use& u) { return u.design == conn.use.design; });
+      if (design_taken) continue;
+      if (patch_iou(loc.region, conn.use.region, flat) >= merge_iou) {
+        target = &loc;
+        break;
       }
     }
-    std::sort(locations.begin(), locations.end(), [](const JointLocation& a, const JointLocation& b) {
-      if (a.face != b.face) return index(a.face) < index(b.face);
-      return a.region < b.region;
-    });
+    if (target) {
+      target->region = target->region.united(conn.use.region);
+      target->uses.push_back(conn.use);
+    } else {
+      locations.push_back(JointLocation{conn.face, conn.use.region, {conn.use}});
+    }
   }
+  std::sort(locations.begin(), locations.end(), [](const JointLocation& a, const JointLocation& b) {
+    if (a.face != b.face) return index(a.face) < index(b.face);
+    return a.region < b.region;
+  });
+  return locations;
+}
+
+std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, double merge_iou) {
+  std::vector<std::vector<JointLocation>> out;
+  out.reserve(d.parts.size());
+  for (std::size_t p = 0; p < d.parts.size(); ++p)
+    out.push_back(joint_locations_of(d, PartId(static_cast<PartId::value_type>(p)), merge_iou));
   return out;
 }
 

@@ -45,6 +45,86 @@ bool satisfies(const Decomposition& d, const DesignConnection& c, Direction da, 
   return std::find(c.allowed.begin(), c.allowed.end(), wa) != c.allowed.end();
 }
 
+// One connection of a subgraph, its two half joints given as slots into the subgraph's members.
+struct SlotConnection {
+  const DesignConnection* connection = nullptr;
+  std::uint32_t a = 0, b = 0;
+};
+
+// Every direction assignment of one subgraph of `count` half joints joined by `connections`
+// that satisfies Eq. 3 and the joint geometry on all of them under d's poses and that one
+// joint type (of `type_count`) allows throughout, into sub.solutions (and sub.types). Fixing
+// the direction at slot 0 fixes the whole component through Eq. 3, so trying the six root
+// directions enumerates every solution; the traversal order does not change the result, since
+// every connection is checked from both ends.
+void solve_subgraph(const Decomposition& d, std::size_t count, const std::vector<SlotConnection>& connections,
+                    std::size_t type_count, JointSubgraph& sub) {
+  if (count == 0) return;
+  // Incident connections per slot, flat (a self-connection, the same half joint on two
+  // instances, is listed once, from its a end).
+  std::vector<std::uint32_t> first(count + 1, 0);
+  for (const SlotConnection& c : connections) {
+    ++first[c.a + 1];
+    if (c.b != c.a) ++first[c.b + 1];
+  }
+  for (std::size_t t = 0; t < count; ++t) first[t + 1] += first[t];
+  std::vector<std::pair<const SlotConnection*, bool>> incident(first[count]);
+  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+  for (const SlotConnection& c : connections) {
+    incident[fill[c.a]++] = {&c, true};
+    if (c.b != c.a) incident[fill[c.b]++] = {&c, false};
+  }
+  std::vector<std::optional<Direction>> dir(count);
+  std::vector<std::uint32_t> stack;
+  for (Direction root : kAllDirections) {
+    std::fill(dir.begin(), dir.end(), std::nullopt);
+    dir[0] = root;
+    stack.assign(1, 0);
+    bool ok = true;
+    while (ok && !stack.empty()) {
+      const std::uint32_t h = stack.back();
+      stack.pop_back();
+      const Direction dh = *dir[h];
+      for (std::uint32_t e = first[h]; e < first[h + 1]; ++e) {
+        const auto [c, at_a] = incident[e];
+        const std::uint32_t other = at_a ? c->b : c->a;
+        const Direction want = propagate(d, *c->connection, at_a, dh);
+        std::optional<Direction>& od = dir[other];
+        if (!od) {
+          od = want;
+          stack.push_back(other);
+        } else if (*od != want) {
+          ok = false;
+          break;
+        }
+      }
+    }
+    if (!ok) continue;
+    for (const SlotConnection& c : connections)
+      if (!satisfies(d, *c.connection, *dir[c.a], *dir[c.b])) ok = false;
+    if (!ok) continue;
+    // One type for the whole subgraph: a half joint mates with every partner it has, so all
+    // of them must be cut as the same kind of joint.
+    std::optional<std::size_t> type;
+    for (std::size_t t = 0; t < type_count && !type; ++t) {
+      bool fits = true;
+      for (const SlotConnection& c : connections) {
+        const DesignConnection& k = *c.connection;
+        const Direction wa = d.designs[k.design.value].cages[k.cage_a.value].pose.rotation.apply(*dir[c.a]);
+        const auto& list = k.allowed_by_type[t];
+        if (std::find(list.begin(), list.end(), wa) == list.end()) fits = false;
+      }
+      if (fits) type = t;
+    }
+    if (type_count > 0 && !type) continue;
+    std::vector<Direction> solution;
+    solution.reserve(count);
+    for (const auto& x : dir) solution.push_back(*x);
+    sub.solutions.push_back(std::move(solution));
+    if (type) sub.types.push_back(*type);
+  }
+}
+
 double log10_of(std::size_t v) { return v == 0 ? 0.0 : std::log10(static_cast<double>(v)); }
 
 // The part's box symmetries S (|S size| == size) and the association R_u S per instance.
@@ -158,73 +238,24 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
     }
   }
 
-  // Subgraphs and their direction choices: fixing d at the smallest half joint fixes the whole
-  // component through Eq. 3, so trying the six root directions enumerates every solution.
-  std::vector<std::vector<std::pair<const DesignConnection*, bool>>> incident(model.half_joints.size());
-  for (const auto& list : model.connections) {
-    for (const DesignConnection& c : list) {
-      incident[c.half_a.value].push_back({&c, true});
-      if (c.half_b != c.half_a) incident[c.half_b.value].push_back({&c, false});
+  // Subgraphs and their direction choices: each subgraph's connections, both ends as slots
+  // into its member list (each connection once, with the subgraph of its a end).
+  const std::vector<std::vector<HalfJointId>> members = model.graph.subgraphs();
+  std::vector<std::uint32_t> subgraph_of(model.half_joints.size(), 0), slot_of(model.half_joints.size(), 0);
+  for (std::size_t sg = 0; sg < members.size(); ++sg) {
+    for (std::size_t t = 0; t < members[sg].size(); ++t) {
+      subgraph_of[members[sg][t].value] = static_cast<std::uint32_t>(sg);
+      slot_of[members[sg][t].value] = static_cast<std::uint32_t>(t);
     }
   }
-  for (const std::vector<HalfJointId>& members : model.graph.subgraphs()) {
+  std::vector<std::vector<SlotConnection>> inside(members.size());
+  for (const auto& list : model.connections)
+    for (const DesignConnection& c : list)
+      inside[subgraph_of[c.half_a.value]].push_back({&c, slot_of[c.half_a.value], slot_of[c.half_b.value]});
+  for (std::size_t sg = 0; sg < members.size(); ++sg) {
     JointSubgraph sub;
-    sub.half_joints = members;
-    std::map<std::uint32_t, std::size_t> slot;
-    for (std::size_t t = 0; t < members.size(); ++t) slot[members[t].value] = t;
-    for (Direction root : kAllDirections) {
-      std::vector<std::optional<Direction>> dir(members.size());
-      dir[0] = root;
-      std::vector<HalfJointId> stack{members[0]};
-      bool ok = true;
-      while (ok && !stack.empty()) {
-        const HalfJointId h = stack.back();
-        stack.pop_back();
-        const Direction dh = *dir[slot[h.value]];
-        for (const auto& [c, at_a] : incident[h.value]) {
-          // A self-connection (same half joint on two instances) is checked below, both ends.
-          const HalfJointId other = at_a ? c->half_b : c->half_a;
-          const Direction want = propagate(d, *c, at_a, dh);
-          auto& od = dir[slot[other.value]];
-          if (!od) {
-            od = want;
-            stack.push_back(other);
-          } else if (*od != want) {
-            ok = false;
-            break;
-          }
-        }
-      }
-      if (!ok) continue;
-      for (const HalfJointId h : members) {
-        for (const auto& [c, at_a] : incident[h.value]) {
-          if (!at_a) continue;
-          if (!satisfies(d, *c, *dir[slot[c->half_a.value]], *dir[slot[c->half_b.value]])) ok = false;
-        }
-      }
-      if (!ok) continue;
-      // One type for the whole subgraph: a half joint mates with every partner it has, so all
-      // of them must be cut as the same kind of joint.
-      std::optional<std::size_t> type;
-      for (std::size_t t = 0; t < joint_types.size() && !type; ++t) {
-        bool fits = true;
-        for (const HalfJointId h : members) {
-          for (const auto& [c, at_a] : incident[h.value]) {
-            if (!at_a) continue;
-            const Direction wa = d.designs[c->design.value].cages[c->cage_a.value].pose.rotation.apply(
-                *dir[slot[c->half_a.value]]);
-            const auto& list = c->allowed_by_type[t];
-            if (std::find(list.begin(), list.end(), wa) == list.end()) fits = false;
-          }
-        }
-        if (fits) type = t;
-      }
-      if (!joint_types.empty() && !type) continue;
-      std::vector<Direction> solution;
-      for (const auto& x : dir) solution.push_back(*x);
-      sub.solutions.push_back(std::move(solution));
-      if (type) sub.types.push_back(*type);
-    }
+    sub.half_joints = members[sg];
+    solve_subgraph(d, sub.half_joints.size(), inside[sg], joint_types.size(), sub);
     model.subgraphs.push_back(std::move(sub));
   }
 
@@ -267,6 +298,130 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
   s.log10_paper = model.graph.log10_search_space(4, l_int);
   s.log10_unassociated = log_m + log_free;
   return model;
+}
+
+PoseChangeScorer::PoseChangeScorer(const JointGraphModel& model)
+    : model_(model), subgraph_of_(model.half_joints.size(), 0), of_part_(model.parts.size()) {
+  for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)
+    for (const HalfJointId h : model.subgraphs[sg].half_joints) subgraph_of_[h.value] = static_cast<std::uint32_t>(sg);
+  const auto note = [&](const DesignConnection& c) {
+    if (c.part_a.value < of_part_.size()) of_part_[c.part_a.value].push_back(&c);
+    if (c.part_b != c.part_a && c.part_b.value < of_part_.size()) of_part_[c.part_b.value].push_back(&c);
+  };
+  for (const auto& list : model.connections)
+    for (const DesignConnection& c : list) note(c);
+  for (const DesignConnection& c : model.unresolved) note(c);
+}
+
+PoseChangeScore PoseChangeScorer::unchanged() const {
+  return {model_.search.infeasible_subgraphs, model_.search.log10_space, model_.half_joints.size()};
+}
+
+PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId part) const {
+  const std::vector<JointLocation> locations = joint_locations_of(changed, part);
+  const std::size_t old_count = model_.half_joints.size();
+  // The part's new half joints are numbered after the old ones; its old ones drop out.
+  const auto new_half = [&](const DesignConnection& c, bool at_a) -> std::optional<std::uint32_t> {
+    if ((at_a ? c.part_a : c.part_b) != part) {
+      const HalfJointId h = at_a ? c.half_a : c.half_b;
+      return h.valid() ? std::optional<std::uint32_t>(h.value) : std::nullopt;
+    }
+    const CageId cage = at_a ? c.cage_a : c.cage_b, neighbour = at_a ? c.cage_b : c.cage_a;
+    for (std::size_t j = 0; j < locations.size(); ++j)
+      for (const JointLocation::Use& u : locations[j].uses)
+        if (u.design == c.design && u.cage == cage && u.neighbour == neighbour)
+          return static_cast<std::uint32_t>(old_count + j);
+    return std::nullopt;
+  };
+  const auto on_part = [&](std::uint32_t h) { return h >= old_count || model_.half_joints[h].part == part; };
+
+  // The changed region: the subgraphs of the part's old half joints and of every partner of its
+  // new ones.
+  std::vector<bool> affected(model_.subgraphs.size(), false);
+  std::size_t old_part_joints = 0;
+  for (const HalfJointInfo& h : model_.half_joints) {
+    if (h.part != part) continue;
+    ++old_part_joints;
+    affected[subgraph_of_[h.id.value]] = true;
+  }
+  struct Link {
+    const DesignConnection* connection;
+    std::uint32_t a, b;  // half joints, new numbering
+  };
+  std::vector<Link> links;
+  for (const DesignConnection* c : of_part_[part.value]) {
+    const auto a = new_half(*c, true), b = new_half(*c, false);
+    if (!a || !b) continue;
+    links.push_back({c, *a, *b});
+    for (const std::uint32_t h : {*a, *b})
+      if (!on_part(h)) affected[subgraph_of_[h]] = true;
+  }
+  // The region's half joints as slots, and its connections: the part's, plus those of the
+  // affected subgraphs between other parts.
+  std::vector<std::int32_t> slot(old_count + locations.size(), -1);
+  std::vector<std::uint32_t> region;
+  for (std::size_t sg = 0; sg < model_.subgraphs.size(); ++sg) {
+    if (!affected[sg]) continue;
+    for (const HalfJointId h : model_.subgraphs[sg].half_joints) {
+      if (on_part(h.value)) continue;
+      slot[h.value] = static_cast<std::int32_t>(region.size());
+      region.push_back(h.value);
+    }
+  }
+  for (std::size_t j = 0; j < locations.size(); ++j) {
+    slot[old_count + j] = static_cast<std::int32_t>(region.size());
+    region.push_back(static_cast<std::uint32_t>(old_count + j));
+  }
+  for (const auto& list : model_.connections)
+    for (const DesignConnection& c : list)
+      if (c.part_a != part && c.part_b != part && affected[subgraph_of_[c.half_a.value]])
+        links.push_back({&c, c.half_a.value, c.half_b.value});
+
+  // Its components (union-find over slots), each solved as build_joint_graph would.
+  std::vector<std::uint32_t> parent(region.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<std::uint32_t>(i);
+  const auto root_of = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (const Link& l : links) {
+    const std::uint32_t ra = root_of(static_cast<std::uint32_t>(slot[l.a])), rb = root_of(static_cast<std::uint32_t>(slot[l.b]));
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  }
+  std::vector<std::vector<std::uint32_t>> components;
+  std::vector<std::int32_t> component_of(region.size(), -1);
+  std::vector<std::uint32_t> slot_in(region.size(), 0);  // region slot -> slot in its component
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const std::uint32_t r = root_of(static_cast<std::uint32_t>(i));
+    if (component_of[r] < 0) {
+      component_of[r] = static_cast<std::int32_t>(components.size());
+      components.emplace_back();
+    }
+    std::vector<std::uint32_t>& members = components[static_cast<std::size_t>(component_of[r])];
+    slot_in[i] = static_cast<std::uint32_t>(members.size());
+    members.push_back(static_cast<std::uint32_t>(i));
+  }
+  std::vector<std::vector<SlotConnection>> inside(components.size());
+  for (const Link& l : links) {
+    const std::uint32_t sa = static_cast<std::uint32_t>(slot[l.a]), sb = static_cast<std::uint32_t>(slot[l.b]);
+    inside[static_cast<std::size_t>(component_of[root_of(sa)])].push_back({l.connection, slot_in[sa], slot_in[sb]});
+  }
+
+  PoseChangeScore out = unchanged();
+  out.half_joints = old_count - old_part_joints + locations.size();
+  for (std::size_t sg = 0; sg < model_.subgraphs.size(); ++sg) {
+    if (!affected[sg]) continue;
+    const std::size_t m = model_.subgraphs[sg].directions();
+    if (m == 0) --out.infeasible_subgraphs;
+    out.log10_space -= log10_of(m);
+  }
+  for (std::size_t k = 0; k < components.size(); ++k) {
+    JointSubgraph sub;
+    solve_subgraph(changed, components[k].size(), inside[k], model_.joint_types.size(), sub);
+    if (sub.directions() == 0) ++out.infeasible_subgraphs;
+    out.log10_space += log10_of(sub.directions());
+  }
+  return out;
 }
 
 std::vector<std::string> check_joint_graph(const JointGraphModel& model, const Decomposition& d) {

@@ -307,19 +307,43 @@ Attempt tree_then_decisive(TreePlanner& planner, const JointGraphModel& model, c
   return a;
 }
 
+// The pose of cage `c` (filled by a part of extent `size`) turned by a symmetry S of the part's
+// box, the cage staying where it is.
+Transform turned_pose(const DecomposedCage& c, const Vec3i& size, const Rotation& s) {
+  const Rotation r = c.pose.rotation * s;
+  const Box rotated = r.apply(Box{{0, 0, 0}, size});
+  return Transform{r, c.box.min - rotated.min};
+}
+
 // The decomposition with one part instance turned by a symmetry S of its box (its cage stays
 // where it is), and that part's half joints recomputed: breaking the orientation association.
 Decomposition flip_instance(const Decomposition& d, std::uint32_t design, std::uint32_t cage, const Rotation& s) {
   Decomposition out = d;
   DecomposedCage& c = out.designs[design].cages[cage];
-  const Vec3i size = out.parts[c.part.value].size;
-  const Rotation r = c.pose.rotation * s;
-  const Box rotated = r.apply(Box{{0, 0, 0}, size});
-  c.pose = Transform{r, c.box.min - rotated.min};
-  const auto locations = joint_locations(out);
-  out.parts[c.part.value].joints = locations[c.part.value];
+  c.pose = turned_pose(c, out.parts[c.part.value].size, s);
+  out.parts[c.part.value].joints = joint_locations_of(out, c.part);
   return out;
 }
+
+// The search-space figures the same flip would give, without copying the decomposition or
+// building the flipped model: `work` (equal to the scorer's decomposition) is turned in place,
+// scored, and turned back.
+PoseChangeScore score_flip(const PoseChangeScorer& scorer, Decomposition& work, std::uint32_t design,
+                           std::uint32_t cage, const Rotation& s) {
+  DecomposedCage& c = work.designs[design].cages[cage];
+  const Transform kept = c.pose;
+  c.pose = turned_pose(c, work.parts[c.part.value].size, s);
+  const PoseChangeScore score = scorer.score(work, c.part);
+  c.pose = kept;
+  return score;
+}
+
+// One candidate association break and its figures.
+struct ScoredFlip {
+  std::uint32_t design = 0, cage = 0;
+  Rotation symmetry;
+  PoseChangeScore score;
+};
 
 // The symmetries of a part's box other than the identity (the model lists the identity first):
 // the turns that keep the part in its cage, i.e. the ways to break its association.
@@ -391,19 +415,23 @@ std::shared_ptr<const PlanningProblem> repair_infeasible(const CoConstruction& s
           candidates.insert({c.design.value, c.cage_b.value});
         }
     }
-    std::shared_ptr<const PlanningProblem> best;
+    // Scored on the half-joint model alone; only the winner becomes a problem.
+    const PoseChangeScorer scorer(p->model);
+    Decomposition work = p->decomposition;
+    const auto fewer = [](const PoseChangeScore& x, const PoseChangeScore& y) {
+      if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
+      return x.half_joints < y.half_joints;
+    };
+    std::optional<ScoredFlip> best;
     for (const auto& [design, cage] : candidates) {
       const PartId part = p->decomposition.designs[design].cages[cage].part;
       for (const Rotation& sym : flips_of(*p, part)) {
-        auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
-        if (!best || infeasible_count(q->model) < infeasible_count(best->model) ||
-            (infeasible_count(q->model) == infeasible_count(best->model) &&
-             q->model.half_joints.size() < best->model.half_joints.size()))
-          best = q;
+        const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
+        if (!best || fewer(s, best->score)) best = ScoredFlip{design, cage, sym, s};
       }
     }
-    if (!best || infeasible_count(best->model) >= infeasible_count(p->model)) break;
-    p = best;
+    if (!best || best->score.infeasible_subgraphs >= infeasible_count(p->model)) break;
+    p = stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);
     ++breaks;
   }
   return p;
@@ -422,18 +450,15 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     for (std::size_t di = 0; di < p->decomposition.designs.size(); ++di)
       for (std::size_t c = 0; c < p->decomposition.designs[di].cages.size(); ++c)
         where.insert({static_cast<std::uint32_t>(di), static_cast<std::uint32_t>(c)});
-  // Candidates are scored on their half-joint model alone; only the winner gets a checker.
-  struct Scored {
-    Decomposition d;
-    SearchSpace search;
-    std::size_t half_joints = 0;
-  };
-  auto better = [](const SearchSpace& x, std::size_t hx, const SearchSpace& y, std::size_t hy) {
+  // Candidates are scored on their half-joint model alone; only the winner becomes a problem.
+  auto better = [](const PoseChangeScore& x, const PoseChangeScore& y) {
     if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
     if (x.log10_space != y.log10_space) return x.log10_space > y.log10_space + 1e-9;
-    return hx < hy;
+    return x.half_joints < y.half_joints;
   };
-  std::optional<Scored> best;
+  const PoseChangeScorer scorer(p->model);
+  Decomposition work = p->decomposition;
+  std::optional<ScoredFlip> best;
   // Turning the only instance of a part relabels its half joints and changes nothing else:
   // only parts used more than once have an association to break.
   std::vector<std::size_t> instances(p->decomposition.parts.size(), 0);
@@ -443,15 +468,13 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     const PartId part = p->decomposition.designs[design].cages[cage].part;
     if (instances[part.value] < 2) continue;
     for (const Rotation& sym : flips_of(*p, part)) {
-      Decomposition q = flip_instance(p->decomposition, design, cage, sym);
-      const JointGraphModel m = build_joint_graph(q, p->catalog);
-      if (!best || better(m.search, m.half_joints.size(), best->search, best->half_joints))
-        best = Scored{std::move(q), m.search, m.half_joints.size()};
+      const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
+      if (!best || better(s, best->score)) best = ScoredFlip{design, cage, sym, s};
     }
   }
   // A break that buys nothing is not worth making.
-  if (!best || !better(best->search, best->half_joints, p->model.search, p->model.half_joints.size())) return nullptr;
-  return stage.make_problem(best->d, rank);
+  if (!best || !better(best->score, scorer.unchanged())) return nullptr;
+  return stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);
 }
 
 }  // namespace

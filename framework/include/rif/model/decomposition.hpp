@@ -348,4 +348,8 @@ std::size_t copies_needed(const Decomposition& d, PartId part);
 /// merge with each other. Indexed by part; each list ordered by face then region.
 std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, double merge_iou = 0.5);
 
+/// The merged joint locations of one part, as joint_locations(d, merge_iou)[part] (computed from
+/// that part's cages alone, so turning one part costs only its own contacts).
+std::vector<JointLocation> joint_locations_of(const Decomposition& d, PartId part, double merge_iou = 0.5);
+
 }  // namespace rif

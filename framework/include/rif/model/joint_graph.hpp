@@ -23,6 +23,7 @@
 /// ```
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -199,6 +200,41 @@ struct JointCatalogEntry {
 /// kept only when one type allows it on all the subgraph's connections (JointSubgraph::types
 /// says which; earlier types are preferred). An empty list is the same as no type.
 JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<JointCatalogEntry>& joint_types);
+
+/// The search-space figures of a decomposition's model that an association break is judged by.
+struct PoseChangeScore {
+  /// SearchSpace::infeasible_subgraphs.
+  std::size_t infeasible_subgraphs = 0;
+  /// SearchSpace::log10_space (here as the model's figure plus the changed subgraphs' terms, so
+  /// it may differ from a fresh build in the last bits).
+  double log10_space = 0.0;
+  /// The number of half joints.
+  std::size_t half_joints = 0;
+};
+
+/// Scores changes of one part's poses against a model without building the changed model: a
+/// part's poses decide only its own joint locations and the directions of the subgraphs its
+/// half joints are in, so only those are recomputed (the other subgraphs, and the allowed
+/// directions of every connection, which depend on the cages' boxes alone, are the model's).
+/// Keeps a reference to the model.
+class PoseChangeScorer {
+ public:
+  /// `model` is build_joint_graph(d, catalog) of the unchanged decomposition d.
+  explicit PoseChangeScorer(const JointGraphModel& model);
+
+  /// The figures build_joint_graph(changed, catalog) would report, where `changed` equals d
+  /// except for the poses of `part`'s cages and that part's joint locations, which are taken
+  /// as joint_locations_of(changed, part) whatever changed.parts[part].joints holds.
+  PoseChangeScore score(const Decomposition& changed, PartId part) const;
+
+  /// The unchanged model's figures.
+  PoseChangeScore unchanged() const;
+
+ private:
+  const JointGraphModel& model_;
+  std::vector<std::uint32_t> subgraph_of_;  // half joint -> its subgraph
+  std::vector<std::vector<const DesignConnection*>> of_part_;  // part -> connections with an end on it
+};
 
 /// The consistency problems of `model` against `d` (empty when fine): every face contact of
 /// every design is a connection of its design in the graph, every half joint is on exactly one

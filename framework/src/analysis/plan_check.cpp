@@ -88,6 +88,13 @@ void add_joint(Rows& g, std::size_t a, std::size_t b, DirectionCode f) {
   }
 }
 
+// On rows where a and b block each other in every graph (the `joined` table): a becomes free of
+// b along f, and b of a along -f.
+void free_along(Rows& g, std::size_t a, std::size_t b, DirectionCode f) {
+  clear_bit(g.row(f, a), b);
+  clear_bit(g.row(opposite_code(f), b), a);
+}
+
 void add_full_block(Rows& g, std::size_t a, std::size_t b) {
   for (int d = 0; d < 6; ++d) {
     set_bit(g.row(d, a), b);
@@ -265,13 +272,6 @@ bool removable(const Rows& r, bool transposed, Word* remaining, Word* group, Scr
   }
 }
 
-// The same for rows that need not be transposes of each other (one closure per part and
-// direction when stuck).
-bool removable(const Rows& r, Word* remaining, Word* group, std::vector<std::uint32_t>& stack) {
-  (void)stack;  // the thread's scratch holds it
-  return removable(r, false, remaining, group, thread_scratch());
-}
-
 }  // namespace
 
 PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, PlanCheckOptions options)
@@ -409,9 +409,7 @@ PlanVerdict PlanChecker::judge(const DesignTables& t, std::span<const DirectionC
       return PlanVerdict::NonCompatible;
     }
     if (t.simple) {
-      // a is free of b along wa only, b of a along -wa only.
-      clear_bit(g.row(wa, k.a), k.b);
-      clear_bit(g.row(opposite_code(wa), k.b), k.a);
+      free_along(g, k.a, k.b, wa);  // a is free of b along wa only, b of a along -wa only
     } else {
       add_joint(g, k.a, k.b, wa);
     }
@@ -499,8 +497,11 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
 bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode> plan) const {
   const DesignTables& t = tables(design);
   Scratch& s = thread_scratch();
-  Rows g = scratch(s.g, t.n, t.words);     // most-blocking
-  Rows lo = scratch(s.r, t.n, t.words);    // least-blocking
+  // Most-blocking and least-blocking rows. With one joint at most per pair of cages both start
+  // from the joint partners blocking each other everywhere and clear what each joint frees (as
+  // judge() does); otherwise from nothing, setting what each joint blocks.
+  Rows g = t.simple ? scratch_from(s.g, t.n, t.words, t.joined) : scratch(s.g, t.n, t.words);
+  Rows lo = t.simple ? scratch_from(s.r, t.n, t.words, t.joined) : scratch(s.r, t.n, t.words);
   if (s.masks.size() < 6 * t.words) s.masks.resize(6 * t.words);
   Word* all = s.masks.data();
   Word* decided = all + t.words;  // cages whose connections are all assigned
@@ -514,11 +515,16 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
     if (ca < 0 || cb < 0) {
-      add_full_block(g, k.a, k.b);
       // Whatever its subgraph picks, the joint still blocks every direction it cannot free.
-      for (int d = 0; d < 6; ++d) {
-        if (!((k.possible >> d) & 1U)) set_bit(lo.row(d, k.a), k.b);
-        if (!((k.possible >> opposite_code(static_cast<DirectionCode>(d))) & 1U)) set_bit(lo.row(d, k.b), k.a);
+      if (t.simple) {
+        for (DirectionCode d = 0; d < 6; ++d)
+          if ((k.possible >> d) & 1U) free_along(lo, k.a, k.b, d);
+      } else {
+        add_full_block(g, k.a, k.b);
+        for (int d = 0; d < 6; ++d) {
+          if (!((k.possible >> d) & 1U)) set_bit(lo.row(d, k.a), k.b);
+          if (!((k.possible >> opposite_code(static_cast<DirectionCode>(d))) & 1U)) set_bit(lo.row(d, k.b), k.a);
+        }
       }
       decided[k.a >> 6] &= ~(Word{1} << (k.a & 63));
       decided[k.b >> 6] &= ~(Word{1} << (k.b & 63));
@@ -527,8 +533,13 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
     const DirectionCode wa = k.rot_a[ca];
     if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) return false;
     if (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U)) return false;
-    add_joint(g, k.a, k.b, wa);
-    add_joint(lo, k.a, k.b, wa);
+    if (t.simple) {
+      free_along(g, k.a, k.b, wa);
+      free_along(lo, k.a, k.b, wa);
+    } else {
+      add_joint(g, k.a, k.b, wa);
+      add_joint(lo, k.a, k.b, wa);
+    }
   }
   std::size_t keys = 0, maybe_keys = 0, non_keys = 0;
   std::size_t first = t.n;
@@ -559,10 +570,13 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
       if (!contains_all(reach, sure, t.words)) return false;
     }
   }
-  // Removal in the least-blocking graphs: stuck there means stuck in every completion.
+  // Removal in the least-blocking graphs: stuck there means stuck in every completion. Their
+  // rows are transposes across opposite directions whenever the swept paths' are (an unassigned
+  // joint blocks a in G(d) and b in G(-d) exactly when d is not among a's possible directions),
+  // so a stuck set takes one closure per direction.
   for (std::size_t i = 0; i < 6 * t.n * t.words; ++i) (*lo.buffer)[i] |= t.swept[i];
   std::copy(all, all + t.words, remaining);
-  return removable(lo, remaining, group, s.stack);
+  return removable(lo, t.transposed, remaining, group, s);
 }
 
 }  // namespace rif

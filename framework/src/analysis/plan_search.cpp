@@ -1,5 +1,6 @@
 #include "rif/analysis/plan_search.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
@@ -53,6 +54,21 @@ std::vector<std::size_t> decisive_subgraph_order(const JointGraphModel& model) {
   return order;
 }
 
+std::vector<std::vector<std::size_t>> designs_of_subgraphs(const JointGraphModel& model) {
+  std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
+  for (std::size_t s = 0; s < model.subgraphs.size(); ++s)
+    for (const HalfJointId h : model.subgraphs[s].half_joints) subgraph_of[h.value] = s;
+  std::vector<std::vector<std::size_t>> out(model.subgraphs.size());
+  // Designs in increasing order, so a design is already listed when it is the last one added.
+  for (std::size_t di = 0; di < model.connections.size(); ++di)
+    for (const DesignConnection& c : model.connections[di])
+      for (const HalfJointId h : {c.half_a, c.half_b}) {
+        std::vector<std::size_t>& list = out[subgraph_of[h.value]];
+        if (list.empty() || list.back() != di) list.push_back(di);
+      }
+  return out;
+}
+
 namespace {
 
 struct Search {
@@ -60,6 +76,9 @@ struct Search {
   const PlanChecker& checker;
   const PlanSearchOptions& options;
   std::vector<std::size_t> order;
+  // Per subgraph, the judged designs it touches: the only ones to re-check after assigning it
+  // (the state before passed every design).
+  std::vector<std::vector<std::size_t>> touched;
   std::vector<DirectionCode> codes;
   std::chrono::steady_clock::time_point start;
   std::size_t nodes = 0;
@@ -85,6 +104,12 @@ struct Search {
     return true;
   }
 
+  bool feasible_after(std::size_t subgraph) const {
+    for (const std::size_t di : touched[subgraph])
+      if (!checker.may_complete(di, codes)) return false;
+    return true;
+  }
+
   bool valid() const {
     if (options.designs.empty()) return checker.check(codes) == PlanVerdict::Valid;
     for (const std::size_t di : options.designs)
@@ -102,7 +127,7 @@ struct Search {
       }
       ++nodes;
       assign_solution(sub, s, codes);
-      if (feasible() && dfs(depth + 1)) return true;
+      if (feasible_after(order[depth]) && dfs(depth + 1)) return true;
       if (out_of_budget) return false;
     }
     clear_solution(sub, codes);
@@ -114,8 +139,14 @@ struct Search {
 
 PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const PlanChecker& checker,
                                         const PlanSearchOptions& options, std::span<const DirectionCode> initial) {
-  Search s{model, checker, options, {}, std::vector<DirectionCode>(model.half_joints.size(), kUnassigned),
-           std::chrono::steady_clock::now()};
+  Search s{model, checker, options, {}, designs_of_subgraphs(model),
+           std::vector<DirectionCode>(model.half_joints.size(), kUnassigned), std::chrono::steady_clock::now()};
+  if (!options.designs.empty()) {
+    for (std::vector<std::size_t>& list : s.touched)
+      std::erase_if(list, [&](std::size_t di) {
+        return std::find(options.designs.begin(), options.designs.end(), di) == options.designs.end();
+      });
+  }
   if (!initial.empty()) {
     if (initial.size() != model.half_joints.size())
       throw std::invalid_argument("exhaustive_plan_search: the initial plan has the wrong size");

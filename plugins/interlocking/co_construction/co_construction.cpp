@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 
 #include "rif/analysis/plan_search.hpp"
 #include "rif/model/build_solids.hpp"
@@ -54,6 +55,7 @@ class TreePlanner {
     const std::vector<std::size_t> decisive = decisive_subgraph_order(p.model);
     rank_.assign(p.model.subgraphs.size(), 0);
     for (std::size_t r = 0; r < decisive.size(); ++r) rank_[decisive[r]] = r;
+    designs_of_ = designs_of_subgraphs(p.model);
   }
 
   const std::vector<Substructure>& substructures() const { return subs_; }
@@ -63,6 +65,11 @@ class TreePlanner {
     Attempt a;
     attempt_ = &a;
     budget_hit_ = false;
+    // Every state the search builds on passed every design, except perhaps the start: when the
+    // start fails a design, every design is re-checked at every candidate.
+    std::vector<std::size_t> all(checker_.design_count());
+    for (std::size_t di = 0; di < all.size(); ++di) all[di] = di;
+    start_feasible_ = feasible(all);
     const bool ok = plan_node(0);
     a.status = ok ? PlanSearchStatus::Found : (budget_hit_ ? PlanSearchStatus::Budget : PlanSearchStatus::Exhausted);
     if (ok) a.codes = codes_;
@@ -151,10 +158,22 @@ class TreePlanner {
     assigned_[sg] = false;
   }
 
-  bool feasible() const {
-    for (std::size_t di = 0; di < checker_.design_count(); ++di)
+  bool feasible(std::span<const std::size_t> designs) const {
+    for (const std::size_t di : designs)
       if (!checker_.may_complete(di, codes_)) return false;
     return true;
+  }
+
+  // The designs to re-check after assigning `subgraphs` on a state that passed every design:
+  // those the subgraphs touch (the others' verdicts cannot change), increasing.
+  std::vector<std::size_t> touched_by(std::span<const std::size_t> subgraphs) const {
+    std::vector<bool> hit(checker_.design_count(), !start_feasible_);
+    for (const std::size_t sg : subgraphs)
+      for (const std::size_t di : designs_of_[sg]) hit[di] = true;
+    std::vector<std::size_t> out;
+    for (std::size_t di = 0; di < hit.size(); ++di)
+      if (hit[di]) out.push_back(di);
+    return out;
   }
 
   // A feasible choice at one node and how good it is for the paper's constraints.
@@ -217,10 +236,11 @@ class TreePlanner {
     std::vector<Choice> choices;
     std::vector<std::size_t> at(free.size(), 0);
     std::vector<CageId> keys;
+    const std::vector<std::size_t> recheck = touched_by(free);
     for (std::size_t n = 0;; ++n) {
       ++attempt_->candidates;
       for (std::size_t f = 0; f < free.size(); ++f) assign(free[f], at[f]);
-      if (feasible()) {
+      if (feasible(recheck)) {
         Choice c;
         c.solutions = at;
         evaluate(i, c, keys);
@@ -284,6 +304,8 @@ class TreePlanner {
   std::vector<DirectionCode> codes_;
   std::vector<bool> assigned_;
   std::vector<std::size_t> rank_;            // subgraph -> position in the decisive order
+  std::vector<std::vector<std::size_t>> designs_of_;  // subgraph -> the designs it touches
+  bool start_feasible_ = true;               // the start of run() passed every design
   std::vector<std::vector<CageId>> key_of_;  // per node: its local key per instance, when formed
   Attempt* attempt_ = nullptr;
   bool budget_hit_ = false;

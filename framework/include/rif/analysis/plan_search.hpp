@@ -52,8 +52,15 @@ struct PlanSearchResult {
 /// most cages, ties to the lower index.
 std::vector<std::size_t> decisive_subgraph_order(const JointGraphModel& model);
 
+/// Per subgraph of `model`, the designs (increasing) with a connection at one of its half
+/// joints. PlanChecker reads a design's plan only at its connections, so a change of one
+/// subgraph's codes leaves every other design's verdicts as they were: a search that checks a
+/// state fully once need only re-check these designs after assigning the subgraph.
+std::vector<std::vector<std::size_t>> designs_of_subgraphs(const JointGraphModel& model);
+
 /// Depth-first search over every combination of subgraph solutions, pruned by
-/// checker.may_complete on every design after each assignment, leaves judged by
+/// checker.may_complete on every design after each assignment (only the designs the assigned
+/// subgraph touches are re-checked, which decides the same), leaves judged by
 /// checker.check. `initial`, when given, fixes the subgraphs whose half joints it assigns (all
 /// of a subgraph's half joints, or none): the search is then over the rest.
 PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const PlanChecker& checker,

@@ -25,16 +25,6 @@ const DecomposedCage& cage_at(const Decomposition& d, DesignId design, CageId ca
   return dd.cages[cage.value];
 }
 
-// The direction of the half joint at the other end of `c`, given d (part frame) at the `from`
-// end: Eq. 3 solved for the far side, T_far d_far = -T_near d_near.
-Direction propagate(const Decomposition& d, const DesignConnection& c, bool from_a, Direction near) {
-  const DecomposedCage& ca = d.designs[c.design.value].cages[c.cage_a.value];
-  const DecomposedCage& cb = d.designs[c.design.value].cages[c.cage_b.value];
-  const DecomposedCage& n = from_a ? ca : cb;
-  const DecomposedCage& f = from_a ? cb : ca;
-  return f.pose.rotation.inverse().apply(opposite(n.pose.rotation.apply(near)));
-}
-
 // Whether an assignment of a's and b's part-frame directions satisfies Eq. 3 and the joint
 // geometry at `c`.
 bool satisfies(const Decomposition& d, const DesignConnection& c, Direction da, Direction db) {
@@ -53,13 +43,45 @@ struct SlotConnection {
 
 // Every direction assignment of one subgraph of `count` half joints joined by `connections`
 // that satisfies Eq. 3 and the joint geometry on all of them under d's poses and that one
-// joint type (of `type_count`) allows throughout, into sub.solutions (and sub.types). Fixing
-// the direction at slot 0 fixes the whole component through Eq. 3, so trying the six root
-// directions enumerates every solution; the traversal order does not change the result, since
-// every connection is checked from both ends.
-void solve_subgraph(const Decomposition& d, std::size_t count, const std::vector<SlotConnection>& connections,
-                    std::size_t type_count, JointSubgraph& sub) {
-  if (count == 0) return;
+// joint type (of `type_count`) allows throughout: their number, and, when `out` is given, the
+// assignments in out->solutions (and out->types). Fixing the direction at slot 0 fixes the
+// whole component through Eq. 3, so trying the six root directions enumerates every solution;
+// the traversal order does not change the result, since every connection is checked from both
+// ends.
+std::size_t solve_subgraph(const Decomposition& d, std::size_t count, const std::vector<SlotConnection>& connections,
+                           std::size_t type_count, JointSubgraph* out) {
+  if (count == 0) return 0;
+  // Per connection, its poses as direction tables (part frame -> world at each end, and Eq. 3
+  // solved for the far end: T_far d_far = -T_near d_near), and its allowed world directions as
+  // bit masks, overall and per type: the six roots then cost no rotation arithmetic.
+  struct Tables {
+    std::uint8_t world_a[6], to_b[6], to_a[6];
+    std::uint8_t allowed = 0;
+  };
+  std::vector<Tables> tables(connections.size());
+  std::vector<std::uint8_t> type_masks(connections.size() * type_count, 0);
+  for (std::size_t e = 0; e < connections.size(); ++e) {
+    const DesignConnection& k = *connections[e].connection;
+    const DecomposedDesign& dd = d.designs[k.design.value];
+    const Rotation& ra = dd.cages[k.cage_a.value].pose.rotation;
+    const Rotation& rb = dd.cages[k.cage_b.value].pose.rotation;
+    std::uint8_t world_b[6], from_world_a[6], from_world_b[6];
+    Tables& t = tables[e];
+    for (Direction dir : kAllDirections) {
+      t.world_a[index(dir)] = static_cast<std::uint8_t>(index(ra.apply(dir)));
+      world_b[index(dir)] = static_cast<std::uint8_t>(index(rb.apply(dir)));
+      from_world_a[t.world_a[index(dir)]] = static_cast<std::uint8_t>(index(dir));
+      from_world_b[world_b[index(dir)]] = static_cast<std::uint8_t>(index(dir));
+    }
+    for (int i = 0; i < 6; ++i) {
+      t.to_b[i] = from_world_b[t.world_a[i] ^ 1];  // opposite directions differ in the lowest bit
+      t.to_a[i] = from_world_a[world_b[i] ^ 1];
+    }
+    for (Direction dir : k.allowed) t.allowed |= static_cast<std::uint8_t>(1U << index(dir));
+    for (std::size_t ty = 0; ty < type_count; ++ty)
+      for (Direction dir : k.allowed_by_type[ty])
+        type_masks[e * type_count + ty] |= static_cast<std::uint8_t>(1U << index(dir));
+  }
   // Incident connections per slot, flat (a self-connection, the same half joint on two
   // instances, is listed once, from its a end).
   std::vector<std::uint32_t> first(count + 1, 0);
@@ -68,61 +90,65 @@ void solve_subgraph(const Decomposition& d, std::size_t count, const std::vector
     if (c.b != c.a) ++first[c.b + 1];
   }
   for (std::size_t t = 0; t < count; ++t) first[t + 1] += first[t];
-  std::vector<std::pair<const SlotConnection*, bool>> incident(first[count]);
+  std::vector<std::pair<std::uint32_t, bool>> incident(first[count]);
   std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-  for (const SlotConnection& c : connections) {
-    incident[fill[c.a]++] = {&c, true};
-    if (c.b != c.a) incident[fill[c.b]++] = {&c, false};
+  for (std::uint32_t e = 0; e < connections.size(); ++e) {
+    incident[fill[connections[e].a]++] = {e, true};
+    if (connections[e].b != connections[e].a) incident[fill[connections[e].b]++] = {e, false};
   }
-  std::vector<std::optional<Direction>> dir(count);
+  constexpr std::int8_t kNone = -1;
+  std::vector<std::int8_t> dir(count);
   std::vector<std::uint32_t> stack;
-  for (Direction root : kAllDirections) {
-    std::fill(dir.begin(), dir.end(), std::nullopt);
-    dir[0] = root;
+  std::size_t found = 0;
+  for (int root = 0; root < 6; ++root) {
+    std::fill(dir.begin(), dir.end(), kNone);
+    dir[0] = static_cast<std::int8_t>(root);
     stack.assign(1, 0);
     bool ok = true;
     while (ok && !stack.empty()) {
       const std::uint32_t h = stack.back();
       stack.pop_back();
-      const Direction dh = *dir[h];
-      for (std::uint32_t e = first[h]; e < first[h + 1]; ++e) {
-        const auto [c, at_a] = incident[e];
-        const std::uint32_t other = at_a ? c->b : c->a;
-        const Direction want = propagate(d, *c->connection, at_a, dh);
-        std::optional<Direction>& od = dir[other];
-        if (!od) {
-          od = want;
+      const int dh = dir[h];
+      for (std::uint32_t i = first[h]; i < first[h + 1]; ++i) {
+        const auto [e, at_a] = incident[i];
+        const std::uint32_t other = at_a ? connections[e].b : connections[e].a;
+        const std::int8_t want = static_cast<std::int8_t>(at_a ? tables[e].to_b[dh] : tables[e].to_a[dh]);
+        if (dir[other] == kNone) {
+          dir[other] = want;
           stack.push_back(other);
-        } else if (*od != want) {
+        } else if (dir[other] != want) {
           ok = false;
           break;
         }
       }
     }
     if (!ok) continue;
-    for (const SlotConnection& c : connections)
-      if (!satisfies(d, *c.connection, *dir[c.a], *dir[c.b])) ok = false;
+    // Eq. 3 and the allowed directions on every connection.
+    for (std::size_t e = 0; e < connections.size() && ok; ++e) {
+      const Tables& t = tables[e];
+      const int wa = t.world_a[dir[connections[e].a]];
+      ok = t.to_b[dir[connections[e].a]] == dir[connections[e].b] && ((t.allowed >> wa) & 1U);
+    }
     if (!ok) continue;
     // One type for the whole subgraph: a half joint mates with every partner it has, so all
     // of them must be cut as the same kind of joint.
     std::optional<std::size_t> type;
-    for (std::size_t t = 0; t < type_count && !type; ++t) {
+    for (std::size_t ty = 0; ty < type_count && !type; ++ty) {
       bool fits = true;
-      for (const SlotConnection& c : connections) {
-        const DesignConnection& k = *c.connection;
-        const Direction wa = d.designs[k.design.value].cages[k.cage_a.value].pose.rotation.apply(*dir[c.a]);
-        const auto& list = k.allowed_by_type[t];
-        if (std::find(list.begin(), list.end(), wa) == list.end()) fits = false;
-      }
-      if (fits) type = t;
+      for (std::size_t e = 0; e < connections.size() && fits; ++e)
+        fits = (type_masks[e * type_count + ty] >> tables[e].world_a[dir[connections[e].a]]) & 1U;
+      if (fits) type = ty;
     }
     if (type_count > 0 && !type) continue;
+    ++found;
+    if (!out) continue;
     std::vector<Direction> solution;
     solution.reserve(count);
-    for (const auto& x : dir) solution.push_back(*x);
-    sub.solutions.push_back(std::move(solution));
-    if (type) sub.types.push_back(*type);
+    for (const std::int8_t x : dir) solution.push_back(direction_from_index(x));
+    out->solutions.push_back(std::move(solution));
+    if (type) out->types.push_back(*type);
   }
+  return found;
 }
 
 double log10_of(std::size_t v) { return v == 0 ? 0.0 : std::log10(static_cast<double>(v)); }
@@ -255,7 +281,7 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
   for (std::size_t sg = 0; sg < members.size(); ++sg) {
     JointSubgraph sub;
     sub.half_joints = members[sg];
-    solve_subgraph(d, sub.half_joints.size(), inside[sg], joint_types.size(), sub);
+    solve_subgraph(d, sub.half_joints.size(), inside[sg], joint_types.size(), &sub);
     model.subgraphs.push_back(std::move(sub));
   }
 
@@ -416,10 +442,9 @@ PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId par
     out.log10_space -= log10_of(m);
   }
   for (std::size_t k = 0; k < components.size(); ++k) {
-    JointSubgraph sub;
-    solve_subgraph(changed, components[k].size(), inside[k], model_.joint_types.size(), sub);
-    if (sub.directions() == 0) ++out.infeasible_subgraphs;
-    out.log10_space += log10_of(sub.directions());
+    const std::size_t m = solve_subgraph(changed, components[k].size(), inside[k], model_.joint_types.size(), nullptr);
+    if (m == 0) ++out.infeasible_subgraphs;
+    out.log10_space += log10_of(m);
   }
   return out;
 }

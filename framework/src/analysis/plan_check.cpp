@@ -40,29 +40,35 @@ static_assert(opposite_code(0) == 1 && opposite_code(5) == 4);
 const DirectionCode kNegZ = static_cast<DirectionCode>(index(Direction::NegZ));
 
 // Bit rows of six graphs over n parts, [d][part][word], in a buffer reused per thread so that
-// the baselines' millions of checks do not allocate.
-struct Rows {
-  std::size_t n = 0, words = 0;
+// the baselines' millions of checks do not allocate. kWords is the row length when known at
+// compile time (1: up to 64 parts, every furniture design, whose checks are the inner loop of
+// the searches), 0 when given at run time.
+template <std::size_t kWords>
+struct RowsOf {
+  std::size_t n = 0, dynamic_words = 0;
   std::vector<Word>* buffer = nullptr;
-  Word* row(int d, std::size_t a) { return buffer->data() + (static_cast<std::size_t>(d) * n + a) * words; }
+  constexpr std::size_t words() const { return kWords ? kWords : dynamic_words; }
+  Word* row(int d, std::size_t a) { return buffer->data() + (static_cast<std::size_t>(d) * n + a) * words(); }
   const Word* row(int d, std::size_t a) const {
-    return buffer->data() + (static_cast<std::size_t>(d) * n + a) * words;
+    return buffer->data() + (static_cast<std::size_t>(d) * n + a) * words();
   }
 };
 
-Rows scratch(std::vector<Word>& buffer, std::size_t n, std::size_t words) {
+template <std::size_t kWords>
+RowsOf<kWords> scratch(std::vector<Word>& buffer, std::size_t n, std::size_t words) {
   const std::size_t size = 6 * n * words;
   if (buffer.size() < size) buffer.resize(size);
   std::fill(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(size), Word{0});
-  return Rows{n, words, &buffer};
+  return RowsOf<kWords>{n, words, &buffer};
 }
 
 // The same, starting from a copy of `init` (6 * n * words words) instead of zeros.
-Rows scratch_from(std::vector<Word>& buffer, std::size_t n, std::size_t words, const std::vector<Word>& init) {
+template <std::size_t kWords>
+RowsOf<kWords> scratch_from(std::vector<Word>& buffer, std::size_t n, std::size_t words, const std::vector<Word>& init) {
   const std::size_t size = 6 * n * words;
   if (buffer.size() < size) buffer.resize(size);
   std::copy(init.begin(), init.begin() + static_cast<std::ptrdiff_t>(size), buffer.begin());
-  return Rows{n, words, &buffer};
+  return RowsOf<kWords>{n, words, &buffer};
 }
 
 void set_bit(Word* row, std::size_t b) { row[b >> 6] |= Word{1} << (b & 63); }
@@ -81,7 +87,8 @@ bool at_most_one(const Word* set, std::size_t words) {
 bool test_bit(const Word* bits, std::size_t b) { return (bits[b >> 6] >> (b & 63)) & 1U; }
 
 // a -> b in every G(d) but d = f (a's free direction), b -> a in every G(d) but -f.
-void add_joint(Rows& g, std::size_t a, std::size_t b, DirectionCode f) {
+template <std::size_t kWords>
+void add_joint(RowsOf<kWords>& g, std::size_t a, std::size_t b, DirectionCode f) {
   for (int d = 0; d < 6; ++d) {
     if (d != f) set_bit(g.row(d, a), b);
     if (d != opposite_code(f)) set_bit(g.row(d, b), a);
@@ -90,12 +97,14 @@ void add_joint(Rows& g, std::size_t a, std::size_t b, DirectionCode f) {
 
 // On rows where a and b block each other in every graph (the `joined` table): a becomes free of
 // b along f, and b of a along -f.
-void free_along(Rows& g, std::size_t a, std::size_t b, DirectionCode f) {
+template <std::size_t kWords>
+void free_along(RowsOf<kWords>& g, std::size_t a, std::size_t b, DirectionCode f) {
   clear_bit(g.row(f, a), b);
   clear_bit(g.row(opposite_code(f), b), a);
 }
 
-void add_full_block(Rows& g, std::size_t a, std::size_t b) {
+template <std::size_t kWords>
+void add_full_block(RowsOf<kWords>& g, std::size_t a, std::size_t b) {
   for (int d = 0; d < 6; ++d) {
     set_bit(g.row(d, a), b);
     set_bit(g.row(d, b), a);
@@ -109,8 +118,9 @@ bool meets(const Word* row, const Word* set, std::size_t words) {
 }
 
 // Parts reachable from `start` in G(d) within `within`, into `out` (words long).
-void closure(const Rows& g, int d, std::size_t start, const Word* within, Word* out, std::vector<std::uint32_t>& stack) {
-  if (g.words == 1) {
+template <std::size_t kWords>
+void closure(const RowsOf<kWords>& g, int d, std::size_t start, const Word* within, Word* out, std::vector<std::uint32_t>& stack) {
+  if (g.words() == 1) {
     // Up to 64 parts (all furniture): a breadth-first sweep on one word, frontier at a time,
     // without the stack; the baselines spend most of their time in here.
     const Word* rows = g.row(d, 0);
@@ -128,14 +138,14 @@ void closure(const Rows& g, int d, std::size_t start, const Word* within, Word* 
     out[0] = seen;
     return;
   }
-  std::fill(out, out + g.words, Word{0});
+  std::fill(out, out + g.words(), Word{0});
   set_bit(out, start);
   stack.assign(1, static_cast<std::uint32_t>(start));
   while (!stack.empty()) {
     const std::size_t u = stack.back();
     stack.pop_back();
     const Word* row = g.row(d, u);
-    for (std::size_t w = 0; w < g.words; ++w) {
+    for (std::size_t w = 0; w < g.words(); ++w) {
       Word fresh = row[w] & within[w] & ~out[w];
       out[w] |= fresh;
       while (fresh) {
@@ -164,12 +174,13 @@ Scratch& thread_scratch() {
 }
 
 // The movable singletons of g among `all` (each row holds only other parts), into `keys`.
-void find_keys(const Rows& g, const Word* all, Word* keys) {
-  std::fill(keys, keys + g.words, Word{0});
+template <std::size_t kWords>
+void find_keys(const RowsOf<kWords>& g, const Word* all, Word* keys) {
+  std::fill(keys, keys + g.words(), Word{0});
   for (std::size_t i = 0; i < g.n; ++i) {
     if (!test_bit(all, i)) continue;
     for (int d = 0; d < 6; ++d) {
-      if (!meets(g.row(d, i), all, g.words)) {
+      if (!meets(g.row(d, i), all, g.words())) {
         set_bit(keys, i);
         break;
       }
@@ -179,10 +190,11 @@ void find_keys(const Rows& g, const Word* all, Word* keys) {
 
 // Interlocking with `keys` among `all`: one non-key reaches every non-key in every G(d) (and,
 // through G(-d) being the transpose, is reached by them).
-bool interlocking(const Rows& g, const Word* all, const Word* keys, Word* tmp, Word* reach,
+template <std::size_t kWords>
+bool interlocking(const RowsOf<kWords>& g, const Word* all, const Word* keys, Word* tmp, Word* reach,
                   std::vector<std::uint32_t>& stack) {
   std::size_t first = g.n, count = 0;
-  for (std::size_t w = 0; w < g.words; ++w) {
+  for (std::size_t w = 0; w < g.words(); ++w) {
     tmp[w] = all[w] & ~keys[w];
     count += static_cast<std::size_t>(std::popcount(tmp[w]));
     if (first == g.n && tmp[w]) first = w * 64 + static_cast<std::size_t>(std::countr_zero(tmp[w]));
@@ -190,7 +202,7 @@ bool interlocking(const Rows& g, const Word* all, const Word* keys, Word* tmp, W
   if (count <= 1) return true;
   for (int d = 0; d < 6; ++d) {
     closure(g, d, first, all, reach, stack);
-    if (!contains_all(reach, tmp, g.words)) return false;
+    if (!contains_all(reach, tmp, g.words())) return false;
   }
   return true;
 }
@@ -222,8 +234,9 @@ std::size_t lowest(const Word* set, std::size_t words) {
 // instead of one per part and direction: a proper subset can move along d exactly when G_r(d)
 // on the set is not strongly connected, i.e. some part is not reached from `first` in G_r(d) or
 // in G_r(-d). The baselines spend most of their time here, on plans that get stuck.
-bool removable(const Rows& r, bool transposed, Word* remaining, Word* group, Scratch& s) {
-  const std::size_t words = r.words;
+template <std::size_t kWords>
+bool removable(const RowsOf<kWords>& r, bool transposed, Word* remaining, Word* group, Scratch& s) {
+  const std::size_t words = r.words();
   // Put-aside groups are disjoint and hold two parts or more: at most n / 2 of them.
   if (s.pending.size() < (r.n / 2 + 1) * words) s.pending.resize((r.n / 2 + 1) * words);
   std::size_t pending = 0;
@@ -398,8 +411,16 @@ DesignCheck PlanChecker::check_design(std::size_t design, std::span<const Direct
 
 PlanVerdict PlanChecker::judge(const DesignTables& t, std::span<const DirectionCode> plan,
                                std::vector<CageId>* key_list) const {
+  return t.words == 1 ? judge_rows<1>(t, plan, key_list) : judge_rows<0>(t, plan, key_list);
+}
+
+template <std::size_t kWords>
+PlanVerdict PlanChecker::judge_rows(const DesignTables& t, std::span<const DirectionCode> plan,
+                                    std::vector<CageId>* key_list) const {
+  const std::size_t words = kWords ? kWords : t.words;
   Scratch& s = thread_scratch();
-  Rows g = t.simple ? scratch_from(s.g, t.n, t.words, t.joined) : scratch(s.g, t.n, t.words);
+  RowsOf<kWords> g =
+      t.simple ? scratch_from<kWords>(s.g, t.n, words, t.joined) : scratch<kWords>(s.g, t.n, words);
   // Compatibility of each joint, and the joint rows.
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
@@ -415,23 +436,23 @@ PlanVerdict PlanChecker::judge(const DesignTables& t, std::span<const DirectionC
     }
   }
   // Removal rows: swept paths plus joints.
-  Rows r = scratch(s.r, t.n, t.words);
-  const std::size_t cells = 6 * t.n * t.words;
+  RowsOf<kWords> r = scratch<kWords>(s.r, t.n, words);
+  const std::size_t cells = 6 * t.n * words;
   for (std::size_t i = 0; i < cells; ++i) (*r.buffer)[i] = t.swept[i] | (*g.buffer)[i];
-  if (s.masks.size() < 4 * t.words) s.masks.resize(4 * t.words);
+  if (s.masks.size() < 4 * words) s.masks.resize(4 * words);
   Word* all = s.masks.data();
-  Word* keys = all + t.words;
-  Word* tmp = keys + t.words;
-  Word* reach = tmp + t.words;
-  std::fill(all, all + t.words, Word{0});
+  Word* keys = all + words;
+  Word* tmp = keys + words;
+  Word* reach = tmp + words;
+  std::fill(all, all + words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
-  std::copy(all, all + t.words, tmp);
+  std::copy(all, all + words, tmp);
   if (!removable(r, t.transposed, tmp, reach, s)) {
     return PlanVerdict::NonAssemblable;
   }
   find_keys(g, all, keys);
   std::size_t key_count = 0;
-  for (std::size_t w = 0; w < t.words; ++w) key_count += static_cast<std::size_t>(std::popcount(keys[w]));
+  for (std::size_t w = 0; w < words; ++w) key_count += static_cast<std::size_t>(std::popcount(keys[w]));
   if (key_list)
     for (std::size_t i = 0; i < t.n; ++i)
       if (test_bit(keys, i)) key_list->push_back(CageId(static_cast<CageId::value_type>(i)));
@@ -447,9 +468,9 @@ PlanVerdict PlanChecker::judge(const DesignTables& t, std::span<const DirectionC
   if (options_.keys_stay_put) {
     for (std::size_t i = 0; i < t.n; ++i) {
       if (!test_bit(keys, i)) continue;
-      std::copy(all, all + t.words, tmp);
+      std::copy(all, all + words, tmp);
       tmp[i >> 6] &= ~(Word{1} << (i & 63));
-      if (!meets(g.row(kNegZ, i), tmp, t.words)) {
+      if (!meets(g.row(kNegZ, i), tmp, words)) {
         return PlanVerdict::Unstable;
       }
     }
@@ -463,7 +484,7 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
   if (cages.size() > 64) throw std::invalid_argument("PlanChecker::check_group: more than 64 cages");
   GroupCheck out;
   Scratch& s = thread_scratch();
-  Rows g = scratch(s.g, cages.size(), 1);
+  RowsOf<1> g = scratch<1>(s.g, cages.size(), 1);
   // Local index of each cage of the group; connections with both ends inside count.
   auto local = [&](std::uint32_t cage) -> int {
     for (std::size_t i = 0; i < cages.size(); ++i)
@@ -496,22 +517,30 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
 
 bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode> plan) const {
   const DesignTables& t = tables(design);
+  return t.words == 1 ? may_complete_rows<1>(t, plan) : may_complete_rows<0>(t, plan);
+}
+
+template <std::size_t kWords>
+bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan) const {
+  const std::size_t words = kWords ? kWords : t.words;
   Scratch& s = thread_scratch();
   // Most-blocking and least-blocking rows. With one joint at most per pair of cages both start
   // from the joint partners blocking each other everywhere and clear what each joint frees (as
   // judge() does); otherwise from nothing, setting what each joint blocks.
-  Rows g = t.simple ? scratch_from(s.g, t.n, t.words, t.joined) : scratch(s.g, t.n, t.words);
-  Rows lo = t.simple ? scratch_from(s.r, t.n, t.words, t.joined) : scratch(s.r, t.n, t.words);
-  if (s.masks.size() < 6 * t.words) s.masks.resize(6 * t.words);
+  RowsOf<kWords> g =
+      t.simple ? scratch_from<kWords>(s.g, t.n, words, t.joined) : scratch<kWords>(s.g, t.n, words);
+  RowsOf<kWords> lo =
+      t.simple ? scratch_from<kWords>(s.r, t.n, words, t.joined) : scratch<kWords>(s.r, t.n, words);
+  if (s.masks.size() < 6 * words) s.masks.resize(6 * words);
   Word* all = s.masks.data();
-  Word* decided = all + t.words;  // cages whose connections are all assigned
-  Word* sure = decided + t.words;  // cages that cannot move alone in any completion
-  Word* reach = sure + t.words;
-  Word* remaining = reach + t.words;
-  Word* group = remaining + t.words;
-  std::fill(all, all + t.words, Word{0});
+  Word* decided = all + words;  // cages whose connections are all assigned
+  Word* sure = decided + words;  // cages that cannot move alone in any completion
+  Word* reach = sure + words;
+  Word* remaining = reach + words;
+  Word* group = remaining + words;
+  std::fill(all, all + words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
-  std::copy(all, all + t.words, decided);
+  std::copy(all, all + words, decided);
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
     if (ca < 0 || cb < 0) {
@@ -543,11 +572,11 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
   }
   std::size_t keys = 0, maybe_keys = 0, non_keys = 0;
   std::size_t first = t.n;
-  std::fill(sure, sure + t.words, Word{0});
+  std::fill(sure, sure + words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) {
     bool movable_lo = false;
     for (int d = 0; d < 6 && !movable_lo; ++d)
-      if (!meets(lo.row(d, i), all, t.words)) movable_lo = true;
+      if (!meets(lo.row(d, i), all, words)) movable_lo = true;
     if (!movable_lo) {
       set_bit(sure, i);
       ++non_keys;
@@ -559,7 +588,7 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
     // A decided cage's rows are final (they hold only its own joints), so it is a key in every
     // completion.
     if (++keys > options_.max_keys) return false;
-    if (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, t.words)) return false;
+    if (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, words)) return false;
   }
   if (maybe_keys == 0 && t.n > 0) return false;
   if (non_keys > 1) {
@@ -567,15 +596,15 @@ bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode
     // sure non-key and misses another, every completion has a split with non-keys on both sides.
     for (int d = 0; d < 6; ++d) {
       closure(g, d, first, all, reach, s.stack);
-      if (!contains_all(reach, sure, t.words)) return false;
+      if (!contains_all(reach, sure, words)) return false;
     }
   }
   // Removal in the least-blocking graphs: stuck there means stuck in every completion. Their
   // rows are transposes across opposite directions whenever the swept paths' are (an unassigned
   // joint blocks a in G(d) and b in G(-d) exactly when d is not among a's possible directions),
   // so a stuck set takes one closure per direction.
-  for (std::size_t i = 0; i < 6 * t.n * t.words; ++i) (*lo.buffer)[i] |= t.swept[i];
-  std::copy(all, all + t.words, remaining);
+  for (std::size_t i = 0; i < 6 * t.n * words; ++i) (*lo.buffer)[i] |= t.swept[i];
+  std::copy(all, all + words, remaining);
   return removable(lo, t.transposed, remaining, group, s);
 }
 

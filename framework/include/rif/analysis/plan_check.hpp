@@ -167,6 +167,11 @@ class PlanChecker {
   // One design's verdict; appends its keys to `keys` when given (check() passes none, so that
   // it never allocates).
   PlanVerdict judge(const DesignTables& t, std::span<const DirectionCode> plan, std::vector<CageId>* keys) const;
+  // judge() and may_complete() on rows of kWords words (0: t.words, known at run time only).
+  template <std::size_t kWords>
+  PlanVerdict judge_rows(const DesignTables& t, std::span<const DirectionCode> plan, std::vector<CageId>* keys) const;
+  template <std::size_t kWords>
+  bool may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan) const;
 
   std::vector<DesignTables> designs_;
   std::size_t half_joints_ = 0;

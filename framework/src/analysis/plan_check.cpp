@@ -71,6 +71,20 @@ RowsOf<kWords> scratch_from(std::vector<Word>& buffer, std::size_t n, std::size_
   return RowsOf<kWords>{n, words, &buffer};
 }
 
+// The set {0, ..., n - 1} on `words` words, a word at a time.
+void first_parts(Word* set, std::size_t n, std::size_t words) {
+  for (std::size_t w = 0; w < words; ++w) {
+    const std::size_t in_word = n > w * 64 ? std::min<std::size_t>(64, n - w * 64) : 0;
+    set[w] = in_word == 64 ? ~Word{0} : ((Word{1} << in_word) - 1);
+  }
+}
+
+// out[i] = a[i] | b[i] over `cells` words, on plain pointers so that the loop vectorizes (through
+// the rows' vector the compiler reloads the buffer pointer at every word). `out` may be `a`.
+void unite_rows(Word* out, const Word* a, const Word* b, std::size_t cells) {
+  for (std::size_t i = 0; i < cells; ++i) out[i] = a[i] | b[i];
+}
+
 void set_bit(Word* row, std::size_t b) { row[b >> 6] |= Word{1} << (b & 63); }
 void clear_bit(Word* row, std::size_t b) { row[b >> 6] &= ~(Word{1} << (b & 63)); }
 
@@ -438,14 +452,13 @@ PlanVerdict PlanChecker::judge_rows(const DesignTables& t, std::span<const Direc
   // Removal rows: swept paths plus joints.
   RowsOf<kWords> r = scratch<kWords>(s.r, t.n, words);
   const std::size_t cells = 6 * t.n * words;
-  for (std::size_t i = 0; i < cells; ++i) (*r.buffer)[i] = t.swept[i] | (*g.buffer)[i];
+  unite_rows(r.buffer->data(), g.buffer->data(), t.swept.data(), cells);
   if (s.masks.size() < 4 * words) s.masks.resize(4 * words);
   Word* all = s.masks.data();
   Word* keys = all + words;
   Word* tmp = keys + words;
   Word* reach = tmp + words;
-  std::fill(all, all + words, Word{0});
-  for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
+  first_parts(all, t.n, words);
   std::copy(all, all + words, tmp);
   if (!removable(r, t.transposed, tmp, reach, s)) {
     return PlanVerdict::NonAssemblable;
@@ -538,8 +551,7 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
   Word* reach = sure + words;
   Word* remaining = reach + words;
   Word* group = remaining + words;
-  std::fill(all, all + words, Word{0});
-  for (std::size_t i = 0; i < t.n; ++i) set_bit(all, i);
+  first_parts(all, t.n, words);
   std::copy(all, all + words, decided);
   for (const Connection& k : t.connections) {
     const DirectionCode ca = plan[k.half_a], cb = plan[k.half_b];
@@ -603,7 +615,7 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
   // rows are transposes across opposite directions whenever the swept paths' are (an unassigned
   // joint blocks a in G(d) and b in G(-d) exactly when d is not among a's possible directions),
   // so a stuck set takes one closure per direction.
-  for (std::size_t i = 0; i < 6 * t.n * words; ++i) (*lo.buffer)[i] |= t.swept[i];
+  unite_rows(lo.buffer->data(), lo.buffer->data(), t.swept.data(), 6 * t.n * words);
   std::copy(all, all + words, remaining);
   return removable(lo, t.transposed, remaining, group, s);
 }

@@ -343,8 +343,8 @@ PoseChangeScore PoseChangeScorer::unchanged() const {
   return {model_.search.infeasible_subgraphs, model_.search.log10_space, model_.half_joints.size()};
 }
 
-PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId part) const {
-  const std::vector<JointLocation> locations = joint_locations_of(changed, part);
+PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId part, double merge_iou) const {
+  const std::vector<JointLocation> locations = joint_locations_of(changed, part, merge_iou);
   const std::size_t old_count = model_.half_joints.size();
   // The part's new half joints are numbered after the old ones; its old ones drop out.
   const auto new_half = [&](const DesignConnection& c, bool at_a) -> std::optional<std::uint32_t> {

@@ -224,8 +224,8 @@ class PoseChangeScorer {
 
   /// The figures build_joint_graph(changed, catalog) would report, where `changed` equals d
   /// except for the poses of `part`'s cages and that part's joint locations, which are taken
-  /// as joint_locations_of(changed, part) whatever changed.parts[part].joints holds.
-  PoseChangeScore score(const Decomposition& changed, PartId part) const;
+  /// as joint_locations_of(changed, part, merge_iou) whatever changed.parts[part].joints holds.
+  PoseChangeScore score(const Decomposition& changed, PartId part, double merge_iou = 0.5) const;
 
   /// The unchanged model's figures.
   PoseChangeScore unchanged() const;

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 
 #include "rif/analysis/plan_search.hpp"
 #include "rif/model/build_solids.hpp"
@@ -97,6 +98,7 @@ class TreePlanner {
     const std::vector<std::size_t> decisive = decisive_subgraph_order(p.model);
     rank_.assign(p.model.subgraphs.size(), 0);
     for (std::size_t r = 0; r < decisive.size(); ++r) rank_[decisive[r]] = r;
+    designs_of_ = designs_of_subgraphs(p.model);
   }
 
   // The last test of every complete plan (GeometryGate); empty: none.
@@ -109,6 +111,11 @@ class TreePlanner {
     Attempt a;
     attempt_ = &a;
     budget_hit_ = false;
+    // Every state the search builds on passed every design, except perhaps the start: when the
+    // start fails a design, every design is re-checked at every candidate.
+    std::vector<std::size_t> all(checker_.design_count());
+    for (std::size_t di = 0; di < all.size(); ++di) all[di] = di;
+    start_feasible_ = feasible(all);
     const bool ok = plan_node(0);
     a.status = ok ? PlanSearchStatus::Found : (budget_hit_ ? PlanSearchStatus::Budget : PlanSearchStatus::Exhausted);
     if (ok) a.codes = codes_;
@@ -197,10 +204,22 @@ class TreePlanner {
     assigned_[sg] = false;
   }
 
-  bool feasible() const {
-    for (std::size_t di = 0; di < checker_.design_count(); ++di)
+  bool feasible(std::span<const std::size_t> designs) const {
+    for (const std::size_t di : designs)
       if (!checker_.may_complete(di, codes_)) return false;
     return true;
+  }
+
+  // The designs to re-check after assigning `subgraphs` on a state that passed every design:
+  // those the subgraphs touch (the others' verdicts cannot change), increasing.
+  std::vector<std::size_t> touched_by(std::span<const std::size_t> subgraphs) const {
+    std::vector<bool> hit(checker_.design_count(), !start_feasible_);
+    for (const std::size_t sg : subgraphs)
+      for (const std::size_t di : designs_of_[sg]) hit[di] = true;
+    std::vector<std::size_t> out;
+    for (std::size_t di = 0; di < hit.size(); ++di)
+      if (hit[di]) out.push_back(di);
+    return out;
   }
 
   // A feasible choice at one node and how good it is for the paper's constraints.
@@ -263,10 +282,11 @@ class TreePlanner {
     std::vector<Choice> choices;
     std::vector<std::size_t> at(free.size(), 0);
     std::vector<CageId> keys;
+    const std::vector<std::size_t> recheck = touched_by(free);
     for (std::size_t n = 0;; ++n) {
       ++attempt_->candidates;
       for (std::size_t f = 0; f < free.size(); ++f) assign(free[f], at[f]);
-      if (feasible()) {
+      if (feasible(recheck)) {
         Choice c;
         c.solutions = at;
         evaluate(i, c, keys);
@@ -331,6 +351,8 @@ class TreePlanner {
   std::vector<DirectionCode> codes_;
   std::vector<bool> assigned_;
   std::vector<std::size_t> rank_;            // subgraph -> position in the decisive order
+  std::vector<std::vector<std::size_t>> designs_of_;  // subgraph -> the designs it touches
+  bool start_feasible_ = true;               // the start of run() passed every design
   std::vector<std::vector<CageId>> key_of_;  // per node: its local key per instance, when formed
   Attempt* attempt_ = nullptr;
   bool budget_hit_ = false;
@@ -363,19 +385,43 @@ Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem,
   return a;
 }
 
+// The pose of cage `c` (filled by a part of extent `size`) turned by a symmetry S of the part's
+// box, the cage staying where it is.
+Transform turned_pose(const DecomposedCage& c, const Vec3i& size, const Rotation& s) {
+  const Rotation r = c.pose.rotation * s;
+  const Box rotated = r.apply(Box{{0, 0, 0}, size});
+  return Transform{r, c.box.min - rotated.min};
+}
+
 // The decomposition with one part instance turned by a symmetry S of its box (its cage stays
 // where it is), and that part's half joints recomputed: breaking the orientation association.
 Decomposition flip_instance(const Decomposition& d, std::uint32_t design, std::uint32_t cage, const Rotation& s) {
   Decomposition out = d;
   DecomposedCage& c = out.designs[design].cages[cage];
-  const Vec3i size = out.parts[c.part.value].size;
-  const Rotation r = c.pose.rotation * s;
-  const Box rotated = r.apply(Box{{0, 0, 0}, size});
-  c.pose = Transform{r, c.box.min - rotated.min};
-  const auto locations = joint_locations(out);
-  out.parts[c.part.value].joints = locations[c.part.value];
+  c.pose = turned_pose(c, out.parts[c.part.value].size, s);
+  out.parts[c.part.value].joints = joint_locations_of(out, c.part);
   return out;
 }
+
+// The search-space figures the same flip would give, without copying the decomposition or
+// building the flipped model: `work` (equal to the scorer's decomposition) is turned in place,
+// scored, and turned back.
+PoseChangeScore score_flip(const PoseChangeScorer& scorer, Decomposition& work, std::uint32_t design,
+                           std::uint32_t cage, const Rotation& s) {
+  DecomposedCage& c = work.designs[design].cages[cage];
+  const Transform kept = c.pose;
+  c.pose = turned_pose(c, work.parts[c.part.value].size, s);
+  const PoseChangeScore score = scorer.score(work, c.part);
+  c.pose = kept;
+  return score;
+}
+
+// One candidate association break and its figures.
+struct ScoredFlip {
+  std::uint32_t design = 0, cage = 0;
+  Rotation symmetry;
+  PoseChangeScore score;
+};
 
 // The symmetries of a part's box other than the identity (the model lists the identity first):
 // the turns that keep the part in its cage, i.e. the ways to break its association.
@@ -452,19 +498,23 @@ std::shared_ptr<const PlanningProblem> repair_infeasible(const CoConstruction& s
           candidates.insert({c.design.value, c.cage_b.value});
         }
     }
-    std::shared_ptr<const PlanningProblem> best;
+    // Scored on the half-joint model alone; only the winner becomes a problem.
+    const PoseChangeScorer scorer(p->model);
+    Decomposition work = p->decomposition;
+    const auto fewer = [](const PoseChangeScore& x, const PoseChangeScore& y) {
+      if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
+      return x.half_joints < y.half_joints;
+    };
+    std::optional<ScoredFlip> best;
     for (const auto& [design, cage] : candidates) {
       const PartId part = p->decomposition.designs[design].cages[cage].part;
       for (const Rotation& sym : flips_of(*p, part)) {
-        auto q = stage.make_problem(flip_instance(p->decomposition, design, cage, sym), rank);
-        if (!best || infeasible_count(q->model) < infeasible_count(best->model) ||
-            (infeasible_count(q->model) == infeasible_count(best->model) &&
-             q->model.half_joints.size() < best->model.half_joints.size()))
-          best = q;
+        const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
+        if (!best || fewer(s, best->score)) best = ScoredFlip{design, cage, sym, s};
       }
     }
-    if (!best || infeasible_count(best->model) >= infeasible_count(p->model)) break;
-    p = best;
+    if (!best || best->score.infeasible_subgraphs >= infeasible_count(p->model)) break;
+    p = stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);
     ++breaks;
   }
   return p;
@@ -483,18 +533,15 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     for (std::size_t di = 0; di < p->decomposition.designs.size(); ++di)
       for (std::size_t c = 0; c < p->decomposition.designs[di].cages.size(); ++c)
         where.insert({static_cast<std::uint32_t>(di), static_cast<std::uint32_t>(c)});
-  // Candidates are scored on their half-joint model alone; only the winner gets a checker.
-  struct Scored {
-    Decomposition d;
-    SearchSpace search;
-    std::size_t half_joints = 0;
-  };
-  auto better = [](const SearchSpace& x, std::size_t hx, const SearchSpace& y, std::size_t hy) {
+  // Candidates are scored on their half-joint model alone; only the winner becomes a problem.
+  auto better = [](const PoseChangeScore& x, const PoseChangeScore& y) {
     if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
     if (x.log10_space != y.log10_space) return x.log10_space > y.log10_space + 1e-9;
-    return hx < hy;
+    return x.half_joints < y.half_joints;
   };
-  std::optional<Scored> best;
+  const PoseChangeScorer scorer(p->model);
+  Decomposition work = p->decomposition;
+  std::optional<ScoredFlip> best;
   // Turning the only instance of a part relabels its half joints and changes nothing else:
   // only parts used more than once have an association to break.
   std::vector<std::size_t> instances(p->decomposition.parts.size(), 0);
@@ -504,15 +551,13 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     const PartId part = p->decomposition.designs[design].cages[cage].part;
     if (instances[part.value] < 2) continue;
     for (const Rotation& sym : flips_of(*p, part)) {
-      Decomposition q = flip_instance(p->decomposition, design, cage, sym);
-      const JointGraphModel m = build_joint_graph(q, p->catalog);
-      if (!best || better(m.search, m.half_joints.size(), best->search, best->half_joints))
-        best = Scored{std::move(q), m.search, m.half_joints.size()};
+      const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
+      if (!best || better(s, best->score)) best = ScoredFlip{design, cage, sym, s};
     }
   }
   // A break that buys nothing is not worth making.
-  if (!best || !better(best->search, best->half_joints, p->model.search, p->model.half_joints.size())) return nullptr;
-  return stage.make_problem(best->d, rank);
+  if (!best || !better(best->score, scorer.unchanged())) return nullptr;
+  return stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);
 }
 
 }  // namespace

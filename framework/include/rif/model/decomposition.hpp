@@ -372,4 +372,8 @@ std::vector<std::vector<JointLocation>> joint_locations(const Decomposition& d, 
 /// inserted (0: `d` had nothing to insert, and the result equals it but for the dropped lists).
 Decomposition with_extra_parts(const Decomposition& d, std::size_t* added = nullptr);
 
+/// The merged joint locations of one part, as joint_locations(d, merge_iou)[part] (computed from
+/// that part's cages alone, so turning one part costs only its own contacts).
+std::vector<JointLocation> joint_locations_of(const Decomposition& d, PartId part, double merge_iou = 0.5);
+
 }  // namespace rif

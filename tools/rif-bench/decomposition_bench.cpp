@@ -1,6 +1,10 @@
-// rif-bench: co-decomposition (decomposers.bipartite) on every paper experiment of Table 1, as
-// cage files (tests/data/decomposition/*.yaml), with the stage's default options (32 runs, keep
-// 10, post-processing included).
+// rif-bench: co-decomposition (decomposers.bipartite) on every paper experiment of Table 1:
+// - BM_DecompositionMeshExperiment: the shipped configs (configs/<experiment>.yaml: the design
+//   meshes, plane_grid cages, the stage with the config's options), timing the decomposition
+//   stage alone; these are the figures to hold against Table 1 (#C and T-co-D);
+// - BM_Decomposition: hand-made cage files (tests/data/decomposition/*.yaml, older and coarser
+//   than the meshes' cages) with the stage's default options (32 runs, keep 10, post-processing
+//   included), a fixed input for comparing changes of the engine.
 //   build/tools/rif-bench/rif-bench --benchmark_filter=Decomposition
 // Counters: common_parts (#C of Table 1, to compare with `paper_parts`), the paper's T-co-D in
 // seconds (`paper_seconds`), unmatched cages and the objective of Eq. 2. Threads: all cores
@@ -14,6 +18,9 @@
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "rif/config/diagnostics.hpp"
+#include "rif/model/decomposition.hpp"
+#include "rif/pipeline/pipeline.hpp"
+#include "rif/plugin/builtin.hpp"
 
 #ifndef RIF_SOURCE_DIR
 #define RIF_SOURCE_DIR "."
@@ -91,5 +98,39 @@ void BM_DecompositionSingleRun(benchmark::State& state) {
     benchmark::DoNotOptimize(rif::plugins::decomposers::decompose(cages, options, seed++, 1).stats.objective);
 }
 BENCHMARK(BM_DecompositionSingleRun)->DenseRange(0, 6)->Unit(benchmark::kMicrosecond);
+
+// The shipped config of each experiment, up to its decomposition stage ("decomp").
+void BM_DecompositionMeshExperiment(benchmark::State& state) {
+  static const std::vector<std::string> configs = {"step_ladder_chair",      "bookshelves",  "bed_cot_desk",
+                                                   "ladder_stool_hand_truck", "bookshelf_table_chairs",
+                                                   "office_boxes",           "shoe_rack_laundry_box"};
+  const std::size_t i = static_cast<std::size_t>(state.range(0));
+  const Experiment& e = experiments().at(i);
+  state.SetLabel(configs.at(i));
+  rif::Registry registry;
+  rif::plugins::register_all(registry);
+  const std::string config = std::string(RIF_SOURCE_DIR) + "/configs/" + configs.at(i) + ".yaml";
+  double seconds = 0, runs = 0, parts = 0, unmatched = 0;
+  for (auto _ : state) {
+    rif::pipeline::RunOptions options;
+    options.output_dir = "/tmp/rif-bench-decomposition";
+    const rif::pipeline::ExperimentRun run = rif::pipeline::run_experiment(config, {}, registry, options, "decomp");
+    double stage = 0;
+    for (const auto& t : run.timings)
+      if (t.id == "decomp") stage = t.seconds;
+    state.SetIterationTime(stage);
+    seconds += stage;
+    runs += 1;
+    const rif::Decomposition& d = run.context->get<rif::Decomposition>();
+    parts = static_cast<double>(d.stats.common_parts);
+    unmatched = static_cast<double>(d.unmatched.size());
+  }
+  state.counters["common_parts"] = parts;
+  state.counters["paper_parts"] = e.paper_parts;
+  state.counters["paper_seconds"] = e.paper_seconds;
+  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.paper_seconds : 0.0;
+  state.counters["unmatched"] = unmatched;
+}
+BENCHMARK(BM_DecompositionMeshExperiment)->DenseRange(0, 6)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);
 
 }  // namespace

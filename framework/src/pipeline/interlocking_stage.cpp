@@ -144,7 +144,18 @@ void InterlockingStage::run(Context& ctx) {
   }
   // So do the part solids: a plan whose solids would fail `rif verify` is not a plan.
   if (geometry_check_) {
+    const auto settle_start = std::chrono::steady_clock::now();
     const PlanGeometryVerdict v = settle_plan_geometry(plan, p.catalog, solid_options_);
+    // Part of the stage's time, but geometry rather than joint planning: counted with the
+    // strategy's own geometric tests so that the planning time can be told apart.
+    const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
+    bool counted = false;
+    for (auto& [figure, value] : plan.stats.figures)
+      if (figure == "geometry_seconds") {
+        value += settle_seconds;
+        counted = true;
+      }
+    if (!counted) plan.stats.figures.push_back({"geometry_seconds", settle_seconds});
     if (v.problem)
       throw NoSolutionError(full_name_ + ": the plan found is valid for the joint model, but its part solids fail the "
                                          "geometric check: " + *v.problem);

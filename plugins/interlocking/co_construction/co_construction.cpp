@@ -575,7 +575,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
     if (!gate.accept_for(*out.problem)(out.codes)) {
       ctx.info("co_construction: the plan's part solids fail the geometric check (" + gate.last_problem +
                "); planning again, testing every complete plan");
-      pipeline::PlanOutcome again = plan_pass(problem, ctx, gate);
+      pipeline::PlanOutcome again = plan_pass(problem, ctx, gate, out.problem, out.stats.association_breaks);
       again.stats.candidates += out.stats.candidates;
       again.stats.backtracks += out.stats.backtracks;
       again.stats.seconds += out.stats.seconds;
@@ -592,7 +592,8 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
 }
 
 pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningProblem> problem, pipeline::Context& ctx,
-                                                GeometryGate& gate) const {
+                                                GeometryGate& gate, std::shared_ptr<const PlanningProblem> resume,
+                                                std::size_t resume_breaks) const {
   const Clock::time_point start = Clock::now();
   const Clock::time_point deadline =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_budget));
@@ -614,11 +615,22 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
 
   std::string failures;
   bool any_budget = false;
-  for (std::size_t rank = 0; rank < decompositions.size() && Clock::now() < deadline; ++rank) {
-    std::shared_ptr<const PlanningProblem> current = rank == 0 ? problem : make_problem(*decompositions[rank], rank);
+  // With `resume`, the problem an earlier pass solved is searched first, as that pass reached it
+  // (rank, association breaks): a plan whose solids fail usually fails by a joint or two, not
+  // by its poses. Then every decomposition from the best, as usual.
+  for (std::size_t step = resume ? 0 : 1; step <= decompositions.size() && Clock::now() < deadline; ++step) {
+    const bool resuming = step == 0;
+    const std::size_t rank = resuming ? resume->decomposition_rank : step - 1;
+    std::shared_ptr<const PlanningProblem> current;
     std::size_t breaks = 0;
-    if (options_.break_association)
-      current = repair_infeasible(*this, current, rank, options_.max_association_breaks, breaks);
+    if (resuming) {
+      current = resume;
+      breaks = resume_breaks;
+    } else {
+      current = rank == 0 ? problem : make_problem(*decompositions[rank], rank);
+      if (options_.break_association)
+        current = repair_infeasible(*this, current, rank, options_.max_association_breaks, breaks);
+    }
     std::string last;
     for (;;) {
       TreePlanner planner(*current, *current->checker, options_, deadline);
@@ -671,7 +683,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       ++breaks;
     }
     if (!out.codes.empty()) break;
-    failures += (failures.empty() ? "" : "; ") +
+    failures += std::string(failures.empty() ? "" : "; ") + (resuming ? "resumed " : "") +
                 (decompositions[rank] == &with_extra ? "the best with its " + std::to_string(extra_added) +
                                                            " proposed connectors inserted"
                                                      : std::string("decomposition ") + std::to_string(rank)) +

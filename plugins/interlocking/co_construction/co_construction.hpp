@@ -117,9 +117,11 @@ class CoConstruction : public pipeline::InterlockingStage {
 
  private:
   // One planning pass (every step of the file comment); complete plans also pass `gate` when
-  // it is enabled.
+  // it is enabled. `resume`, when given, is searched first (a problem an earlier pass solved,
+  // reached after `resume_breaks` association breaks).
   pipeline::PlanOutcome plan_pass(std::shared_ptr<const pipeline::PlanningProblem> problem, pipeline::Context& ctx,
-                                  GeometryGate& gate) const;
+                                  GeometryGate& gate, std::shared_ptr<const pipeline::PlanningProblem> resume = nullptr,
+                                  std::size_t resume_breaks = 0) const;
 
   Options options_;
 };

@@ -90,6 +90,18 @@ TEST(GeometryAcceptance, ShippedPlansPassOnTheirOwnSolids) {
   EXPECT_GE(figure(plan, "geometry_tests"), 1.0);
 }
 
+TEST(GeometryAcceptance, UnusedTenonsInTheOpenGetAChannelThroughWhatSlidesPast) {
+  // In the cot, the platform boards carry the desk's and the bed's tails (half joints the cot
+  // does not use) standing up in the open, in the way of the cot's rail as it slides off the
+  // platform. The rail gets a channel for each, so the joint model's first plan holds on its
+  // solids; without those channels the cot's rail and platform lock solid (every plan then
+  // fails, and the planner rejects hundreds).
+  const pipeline::ExperimentRun r = plan_of("bed_cot_desk", {"pipeline.plan.options.geometry_check=false",
+                                                             "pipeline.plan.options.key_search_nodes=20000"});
+  const auto problem = plan_geometry_problem(r.context->get<JointPlan>(), test::default_catalog().entries);
+  EXPECT_FALSE(problem.has_value()) << problem.value_or("");
+}
+
 TEST(GeometryAcceptance, SearchPassesOverRejectedPlans) {
   const test::PlannedExperiment& e = test::experiment_problem("step_ladder_chair");
   const PlanChecker checker(e.decomposition, e.model);

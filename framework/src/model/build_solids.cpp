@@ -580,11 +580,14 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
   }
   // The ways out. The plan checks each step of a design's disassembly on the boxes; joint
   // material added to a part reaches outside its box, so a step can meet some that the plan
-  // does not see: a tenon of a part that stays, standing in the box of a partner that leaves,
-  // lies in the path of another part of the leaving group behind that partner; and a tenon of a
-  // leaving part, pulled out of its partner, may run on into a third part. Both get a channel:
-  // the tenon swept along the move (relative to the part it would meet), grown by the
-  // clearance, within that part's box. For the joint's own partner this is the pocket above.
+  // does not see: a tenon of a part that stays lies in the path of a leaving part (standing in
+  // the box of a partner that leaves, or out in the open: the tenon of a half joint this design
+  // does not use, e.g. a desk's tail on a board that is a cot's platform here, in the way of
+  // the cot's rail sliding off that board); and a tenon of a leaving part, pulled out of its
+  // partner, may run on into a third part. Each gets a channel: the tenon swept along the move
+  // (relative to the part it would meet), grown by the clearance, within that part's box. For
+  // the joint's own partner this is the pocket above. Without the channels for tenons in the
+  // open, such designs lock solid once their joints are cut.
   for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
     const std::size_t n = dd.cages.size();
@@ -619,13 +622,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       for (const std::size_t s : step.staying) {
         for (const std::size_t g : m.parts) {
           // A staying tenon, met by a leaving part: relative to it, the tenon moves the other way.
-          for (const auto& [b, role] : world[s]) {
-            // Only a tenon that stands in the box of a leaving part: one standing out into the
-            // open (a half joint this design does not use) is not the plan's to clear.
-            bool in_leaving = false;
-            for (const std::size_t k : m.parts) in_leaving = in_leaving || intersection(b, dd.cages[k].box).is_proper();
-            if (in_leaving) channel(sweep(b, opposite(m.direction)), g, role);
-          }
+          for (const auto& [b, role] : world[s]) channel(sweep(b, opposite(m.direction)), g, role);
           // A leaving tenon, running into a part that stays.
           for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
         }

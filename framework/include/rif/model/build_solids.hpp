@@ -42,9 +42,10 @@
 /// every connection the partner gets a
 /// pocket for the added material of every half joint of the part that reaches into it (also of
 /// half joints that design does not use). Finally each step of a design's disassembly gets
-/// channels: a staying part's tenon standing in a leaving part's box is swept along the move
-/// through the other leaving parts behind it, and a leaving tenon through the staying parts it
-/// would run into.
+/// channels: a staying part's tenon in a leaving part's path (standing in a leaving partner's
+/// box, or out in the open, from a half joint the design does not use) is swept along the move
+/// through the leaving parts it meets, and a leaving tenon through the staying parts it would
+/// run into.
 ///
 /// ## Ground and flat faces (section 7)
 /// A half joint unused by some design may still carry a tenon (from a design that uses it). When

@@ -4,8 +4,8 @@ name: ladder_stool_hand_truck
 # Seed 5: with seed 1 the co-decomposition's randomized runs pick a result whose first plans,
 # once the joints are cut, lose a blocking (a dovetail tail that would stand in a part of
 # another design is trimmed away). The planner's geometric check then plans again, testing each
-# plan's solids: 55 plans are rejected (about 7 s) and the one found needs keys 2, 2, 3. Seed 5
-# gives the same 11 common parts and a plan with keys 1, 2, 2 that passes at once.
+# plan's solids: 70 plans are rejected (about 9 s) before one with keys 1, 2, 2 passes. Seed 5
+# gives the same 11 common parts and keys, with a first plan that passes at once.
 seed: 5
 units: mm
 designs:

@@ -11,6 +11,8 @@
 #include "rif/model/decomposition.hpp"
 #include "rif/model/joint_graph.hpp"
 #include "rif/model/joint_type.hpp"
+#include "rif/pipeline/interlocking_stage.hpp"
+#include "rif/pipeline/joint_catalog.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
 #include "rif/plugin/registry.hpp"
@@ -25,10 +27,7 @@ inline std::vector<std::string> paper_experiments() {
 }
 
 // The default catalog (joints.mortise_tenon, joints.halved, joints.dovetail), owned.
-struct Catalog {
-  std::vector<std::unique_ptr<Plugin>> owned;
-  std::vector<JointCatalogEntry> entries;
-};
+using Catalog = pipeline::JointCatalog;
 
 inline const Registry& shared_registry() {
   static const Registry registry = [] {
@@ -40,15 +39,8 @@ inline const Registry& shared_registry() {
 }
 
 inline const Catalog& default_catalog() {
-  static const Catalog catalog = [] {
-    Catalog c;
-    for (const char* name : {"joints.mortise_tenon", "joints.halved", "joints.dovetail"}) {
-      config::Diagnostics diags;
-      c.owned.push_back(shared_registry().get(name).create(YAML::Node(), "", name, diags));
-      c.entries.push_back({name, dynamic_cast<const JointType*>(c.owned.back().get())});
-    }
-    return c;
-  }();
+  static const Catalog catalog =
+      pipeline::make_joint_catalog(shared_registry(), pipeline::InterlockingCommon{}.joints, "tests");
   return catalog;
 }
 

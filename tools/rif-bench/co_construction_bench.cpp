@@ -81,16 +81,11 @@ void BM_CoConstruction(benchmark::State& state) {
   }
   // B2 on the same decomposition, same catalog and rules as the stage's defaults.
   const rif::Decomposition& d = last->context->get<rif::Decomposition>();
-  std::vector<std::unique_ptr<rif::Plugin>> owned;
-  std::vector<rif::JointCatalogEntry> catalog;
-  for (const char* name : {"joints.mortise_tenon", "joints.halved", "joints.dovetail"}) {
-    rif::config::Diagnostics diags;
-    owned.push_back(registry.get(name).create(YAML::Node(), "", name, diags));
-    catalog.push_back({name, dynamic_cast<const rif::JointType*>(owned.back().get())});
-  }
+  const rif::pipeline::JointCatalog catalog = rif::pipeline::make_joint_catalog(
+      registry, rif::pipeline::InterlockingCommon{}.joints, "rif-bench");
   rif::config::Diagnostics diags;
   const rif::config::FunctionalStability fs = rif::config::load_functional_stability(last->config, diags);
-  const rif::JointGraphModel model = rif::build_joint_graph(d, catalog);
+  const rif::JointGraphModel model = rif::build_joint_graph(d, catalog.entries);
   rif::PlanCheckOptions co;
   co.max_keys = 3;
   co.forbidden = rif::pipeline::forbidden_masks(d, fs);

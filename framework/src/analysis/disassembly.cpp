@@ -166,22 +166,6 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
   return plan;
 }
 
-// Intersection thicker than `tol` on every axis.
-bool boxes_meet(const Box& a, const Box& b, Length tol) {
-  for (int ax = 0; ax < 3; ++ax)
-    if (std::min(a.max[ax], b.max[ax]) - std::max(a.min[ax], b.min[ax]) <= tol) return false;
-  return true;
-}
-
-// `b` extended along d up to `far` (a coordinate beyond everything on that axis).
-Box swept_to(const Box& b, Direction d, Length far) {
-  Box s = b;
-  const int ax = axis(d);
-  if (sign(d) > 0) s.max[ax] = std::max(s.max[ax], far);
-  else s.min[ax] = std::min(s.min[ax], -far);
-  return s;
-}
-
 }  // namespace
 
 DisassemblyPlan plan_disassembly(const Assembly& assembly) {
@@ -190,7 +174,8 @@ DisassemblyPlan plan_disassembly(const Assembly& assembly) {
 
 DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Length tolerance) {
   const std::size_t n = solids.size();
-  // Far enough on every axis: past the largest coordinate magnitude of any box.
+  // Far enough on every axis: every coordinate lies within (-far, far), so a box grown by
+  // 2 * far along a direction reaches past everything.
   Length far = 1;
   std::vector<Box> bounds(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -203,12 +188,12 @@ DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Le
   // test per pair and axis direction fills both (the transpose BlockingGraphs keeps).
   BlockingGraphs g(n);
   const auto in_way = [&](std::size_t a, Direction d, std::size_t b) {
-    if (!bounds[a].is_proper() || !bounds[b].is_proper() || !boxes_meet(swept_to(bounds[a], d, far), bounds[b], tolerance))
+    if (!bounds[a].is_proper() || !bounds[b].is_proper() || !bounds[a].extended(d, 2 * far).overlaps_by_more_than(bounds[b], tolerance))
       return false;
     for (const Box& x : solids[a]) {
-      const Box s = swept_to(x, d, far);
+      const Box s = x.extended(d, 2 * far);
       for (const Box& y : solids[b])
-        if (boxes_meet(s, y, tolerance)) return true;
+        if (s.overlaps_by_more_than(y, tolerance)) return true;
     }
     return false;
   };

@@ -408,37 +408,12 @@ void check_edges(const std::vector<Triangle>& tris, StlSolid& out) {
 // ---------------------------------------------------------------------------------------------
 // Placed geometry
 
-// True when the intersection of a and b is thicker than tol on every axis.
-bool meets(const Box& a, const Box& b, Length tol) {
-  for (int ax = 0; ax < 3; ++ax)
-    if (std::min(a.max[ax], b.max[ax]) - std::max(a.min[ax], b.min[ax]) <= tol) return false;
-  return true;
-}
-
-Box intersection(const Box& a, const Box& b) {
-  Box r;
-  for (int ax = 0; ax < 3; ++ax) {
-    r.min[ax] = std::max(a.min[ax], b.min[ax]);
-    r.max[ax] = std::min(a.max[ax], b.max[ax]);
-  }
-  return r;
-}
-
 i128 volume(const Box& b) {
   const Vec3i s = b.size();
   return static_cast<i128>(s.x) * s.y * s.z;
 }
 
 // b extended along d by `length` (the region it sweeps moving that far).
-Box swept(const Box& b, Direction d, Length length) {
-  Box s = b;
-  if (sign(d) > 0)
-    s.max[axis(d)] += length;
-  else
-    s.min[axis(d)] -= length;
-  return s;
-}
-
 struct Placed {
   std::string label;
   std::size_t part = 0;  // index into the report's parts
@@ -454,11 +429,11 @@ Box bounds_of(const std::vector<Box>& boxes) {
 
 // The first box pair of a (swept along d by length) meeting b, if any.
 std::optional<Box> sweep_hits(const Placed& a, Direction d, Length length, const Placed& b, Length tol) {
-  if (!meets(swept(a.bounds, d, length), b.bounds, tol)) return std::nullopt;
+  if (!a.bounds.extended(d, length).overlaps_by_more_than(b.bounds, tol)) return std::nullopt;
   for (const Box& x : a.boxes) {
-    const Box s = swept(x, d, length);
+    const Box s = x.extended(d, length);
     for (const Box& y : b.boxes)
-      if (meets(s, y, tol)) return intersection(s, y);
+      if (s.overlaps_by_more_than(y, tol)) return s.intersected(y);
   }
   return std::nullopt;
 }
@@ -848,13 +823,13 @@ GeometricReport check_geometry(const GeometricInput& input, const GeometricCheck
     // (a) Overlaps.
     for (std::size_t a = 0; a < n; ++a) {
       for (std::size_t b = a + 1; b < n; ++b) {
-        if (!meets(placed[a].bounds, placed[b].bounds, tol)) continue;
+        if (!placed[a].bounds.overlaps_by_more_than(placed[b].bounds, tol)) continue;
         OverlapReport o{placed[a].label, placed[b].label, 0, {}};
         bool any = false;
         for (const Box& x : placed[a].boxes)
           for (const Box& y : placed[b].boxes)
-            if (meets(x, y, tol)) {
-              const Box r = intersection(x, y);
+            if (x.overlaps_by_more_than(y, tol)) {
+              const Box r = x.intersected(y);
               o.volume += volume(r);
               o.region = any ? o.region.united(r) : r;
               any = true;
@@ -965,17 +940,17 @@ GeometricReport check_geometry(const GeometricInput& input, const GeometricCheck
         for (std::size_t i = 0; i < n; ++i) {
           if (cluster[i] != c || moving[i]) continue;
           for (const std::size_t m : cs.parts) {
-            if (!meets(swept(state[m].bounds, cs.direction, length), state[i].bounds, tol)) continue;
+            if (!state[m].bounds.extended(cs.direction, length).overlaps_by_more_than(state[i].bounds, tol)) continue;
             for (const Box& x : state[m].boxes) {
-              const Box sw = swept(x, cs.direction, length);
+              const Box sw = x.extended(cs.direction, length);
               for (const Box& y : state[i].boxes) {
-                if (!meets(sw, y, tol)) continue;
+                if (!sw.overlaps_by_more_than(y, tol)) continue;
                 const int ax = axis(cs.direction);
                 const Length gap = sign(cs.direction) > 0 ? y.min[ax] - x.max[ax] : x.min[ax] - y.max[ax];
                 if (nearest && gap >= *nearest) continue;
                 nearest = gap;
                 sr.problem = what + ": the path of " + state[m].label + " meets " + state[i].label + " within " +
-                             box_text(intersection(sw, y)) + " mm";
+                             box_text(sw.intersected(y)) + " mm";
               }
             }
           }

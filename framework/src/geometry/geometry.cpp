@@ -54,6 +54,28 @@ Box Box::united(const Box& o) const {
   return r;
 }
 
+Box Box::extended(Direction d, Length length) const {
+  Box r = *this;
+  if (sign(d) > 0) r.max[axis(d)] += length;
+  else r.min[axis(d)] -= length;
+  return r;
+}
+
+Box Box::intersected(const Box& o) const {
+  Box r;
+  for (int a = 0; a < 3; ++a) {
+    r.min[a] = std::max(min[a], o.min[a]);
+    r.max[a] = std::min(max[a], o.max[a]);
+  }
+  return r;
+}
+
+bool Box::overlaps_by_more_than(const Box& o, Length tolerance) const {
+  for (int a = 0; a < 3; ++a)
+    if (std::min(max[a], o.max[a]) - std::max(min[a], o.min[a]) <= tolerance) return false;
+  return true;
+}
+
 std::optional<BoxContact> face_contact(const Box& a, const Box& b) {
   // Exactly one axis may have the boxes meeting at a plane; the other two must overlap with
   // positive length so that the contact patch has positive area.

@@ -35,16 +35,6 @@ int level_of(const Box& bbox, const DecomposedCage& c, Direction local_face) {
   return w == Direction::NegZ ? kFloor : kOuter;
 }
 
-// The common part of two boxes (improper when they share no volume).
-Box intersection(const Box& a, const Box& b) {
-  Box r;
-  for (int ax = 0; ax < 3; ++ax) {
-    r.min[ax] = std::max(a.min[ax], b.min[ax]);
-    r.max[ax] = std::min(a.max[ax], b.max[ax]);
-  }
-  return r;
-}
-
 bool contains(const Box& outer, const Box& inner) {
   for (int ax = 0; ax < 3; ++ax)
     if (inner.min[ax] < outer.min[ax] || inner.max[ax] > outer.max[ax]) return false;
@@ -53,7 +43,7 @@ bool contains(const Box& outer, const Box& inner) {
 
 // `a` less `b`, as up to six disjoint boxes.
 std::vector<Box> subtract(const Box& a, const Box& b) {
-  if (!intersection(a, b).is_proper()) return {a};
+  if (!a.intersected(b).is_proper()) return {a};
   std::vector<Box> out;
   Box rest = a;
   for (int ax = 0; ax < 3; ++ax) {
@@ -243,7 +233,7 @@ std::vector<std::optional<Box>> add_room(const JointPlan& plan) {
       for (int x = 0; x < 2; ++x) {
         const Box partner = cage[x]->pose.inverse().apply(cage[1 - x]->box);
         std::optional<Box>& r = room.at(half[x].value);
-        r = r ? intersection(*r, partner) : partner;
+        r = r ? r->intersected(partner) : partner;
       }
     }
   }
@@ -262,6 +252,38 @@ struct CutChoice {
   std::vector<char> cross;
   mutable std::size_t cross_seen = 0;
 };
+
+// Per cage of `dd`, the material added to its part's half joints, world frame, with the role
+// its pocket takes.
+std::vector<std::vector<std::pair<Box, JointRole>>> added_in_world(const DecomposedDesign& dd,
+                                                                   const std::vector<std::vector<HalfJointId>>& halves_of,
+                                                                   const std::vector<std::vector<AddedBox>>& added) {
+  std::vector<std::vector<std::pair<Box, JointRole>>> world(dd.cages.size());
+  for (std::size_t ci = 0; ci < dd.cages.size(); ++ci) {
+    const DecomposedCage& c = dd.cages[ci];
+    if (c.part.value >= halves_of.size()) continue;
+    for (const HalfJointId h : halves_of[c.part.value])
+      for (const AddedBox& a : added[h.value]) world[ci].push_back({c.pose.apply(a.local), a.pocket_role});
+  }
+  return world;
+}
+
+// The box holding every cage of `dd` and all the material added to them (`world`).
+Box design_extent(const DecomposedDesign& dd, const std::vector<std::vector<std::pair<Box, JointRole>>>& world) {
+  Box all = dd.cages.empty() ? Box{} : dd.cages.front().box;
+  for (const DecomposedCage& c : dd.cages) all = all.united(c.box);
+  for (const auto& list : world)
+    for (const auto& [b, role] : list) all = all.united(b);
+  return all;
+}
+
+// `b` swept along `dir` out past `all` (the design's extent).
+Box swept_past(Box b, Direction dir, const Box& all) {
+  const int ax = axis(dir);
+  if (sign(dir) > 0) b.max[ax] = std::max(b.max[ax], all.max[ax] + 1);
+  else b.min[ax] = std::min(b.min[ax], all.min[ax] - 1);
+  return b;
+}
 
 std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<JointCuts>& joints,
                                     const std::vector<char>& swap, Length clearance, const CutChoice& choice) {
@@ -299,9 +321,9 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         const Box own{{0, 0, 0}, d.part(cage[x]->part).size};
         std::vector<Box> pieces;
         if (const auto& r = room[half[x].value]) {
-          const Box in_partners = intersection(local, *r);
+          const Box in_partners = local.intersected(*r);
           if (in_partners.is_proper()) pieces.push_back(in_partners);
-          const Box in_own = intersection(local, own);
+          const Box in_own = local.intersected(own);
           if (in_own.is_proper() && !contains(in_partners, in_own)) pieces.push_back(in_own);
         } else {
           pieces.push_back(local);
@@ -314,7 +336,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       } else {
         bool receives = false;
         for (const Cutter& a : cuts)
-          if (a.op == CutterOp::Add && idx(a.part) != x && intersection(c.box, a.box).is_proper()) receives = true;
+          if (a.op == CutterOp::Add && idx(a.part) != x && c.box.intersected(a.box).is_proper()) receives = true;
         if (!receives) cutters[cage[x]->part.value].add(half[x], CutterOp::Remove, inverse[x].apply(c.box), c.role);
       }
     }
@@ -417,18 +439,9 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       used.insert({j.cage_a.value, j.half_a.value});
       used.insert({j.cage_b.value, j.half_b.value});
     }
-    Box all = n ? dd.cages.front().box : Box{};
-    for (std::size_t ci = 0; ci < n; ++ci) {
-      all = all.united(dd.cages[ci].box);
-      if (dd.cages[ci].part.value >= halves_of.size()) continue;
-      for (const HalfJointId h : halves_of[dd.cages[ci].part.value])
-        for (const AddedBox& a : added[h.value]) all = all.united(dd.cages[ci].pose.apply(a.local));
-    }
-    const auto sweep = [&](Box b, Direction dir) {
-      const int ax = axis(dir);
-      if (sign(dir) > 0) b.max[ax] = std::max(b.max[ax], all.max[ax] + 1); else b.min[ax] = std::min(b.min[ax], all.min[ax] - 1);
-      return b;
-    };
+    const std::vector<std::vector<std::pair<Box, JointRole>>> world = added_in_world(dd, halves_of, added);
+    const Box all = design_extent(dd, world);
+    const auto sweep = [&](const Box& b, Direction dir) { return swept_past(b, dir, all); };
     // Cuts `path` (world) out of the added material of half joint `h` on cage `c`.
     const auto clip = [&](std::size_t c, HalfJointId h, const Box& path) {
       const Box local = dd.cages[c].pose.inverse().apply(path);
@@ -455,7 +468,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
             const std::vector<AddedBox> ag = added[hg.value];
             for (const AddedBox& a : ag) {
               const Box wa = dd.cages[g].pose.apply(a.local);
-              if (intersection(wa, host).is_proper() || !intersection(sweep(wa, m.direction), host).is_proper()) continue;
+              if (wa.intersected(host).is_proper() || !sweep(wa, m.direction).intersected(host).is_proper()) continue;
               clip(g, hg, sweep(host, opposite(m.direction)));
             }
           }
@@ -468,7 +481,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
               for (const AddedBox& a : ag)
                 for (const AddedBox& b : as) {
                   const Box wa = dd.cages[g].pose.apply(a.local), wb = dd.cages[st].pose.apply(b.local);
-                  if (!intersection(sweep(wa, m.direction), wb).is_proper()) continue;
+                  if (!sweep(wa, m.direction).intersected(wb).is_proper()) continue;
                   if (clip_staying) clip(st, hs, sweep(wa, m.direction));
                   else clip(g, hg, sweep(wb, opposite(m.direction)));
                 }
@@ -504,7 +517,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
           for (const HalfJointId h : halves_of[X.part.value])
             for (const AddedBox& a : added[h.value]) {
               const Box b = to_y.apply(X.pose.apply(a.local));
-              if (intersection(b, own_y).is_proper()) per_host[Y.part.value].push_back({di, cx, cy, h, b});
+              if (b.intersected(own_y).is_proper()) per_host[Y.part.value].push_back({di, cx, cy, h, b});
             }
         }
       }
@@ -522,10 +535,10 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
             o.min[ax] -= gap;
             o.max[ax] += gap;
           }
-          if (!intersection(o, ek.in_host).is_proper()) continue;
+          if (!o.intersected(ek.in_host).is_proper()) continue;
           // Tenons that share room in the partner (of parts taking each other's place in two
           // designs) share one pocket: nothing to keep apart.
-          if (intersection(em.in_host, ek.in_host).is_proper()) continue;
+          if (em.in_host.intersected(ek.in_host).is_proper()) continue;
           const std::size_t id = choice.cross_seen++;
           if (id >= choice.cross.size() || !choice.cross[id]) continue;
           // o in the frame of ek's part: host frame -> world of ek's design -> ek's part.
@@ -591,27 +604,12 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
   for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
     const std::size_t n = dd.cages.size();
-    // Per cage, its added boxes in the world.
-    std::vector<std::vector<std::pair<Box, JointRole>>> world(n);
-    for (std::size_t ci = 0; ci < n; ++ci) {
-      const DecomposedCage& c = dd.cages[ci];
-      if (c.part.value >= halves_of.size()) continue;
-      for (const HalfJointId h : halves_of[c.part.value])
-        for (const AddedBox& a : added[h.value]) world[ci].push_back({c.pose.apply(a.local), a.pocket_role});
-    }
-    Box all = n ? dd.cages.front().box : Box{};
-    for (const DecomposedCage& c : dd.cages) all = all.united(c.box);
-    for (const auto& list : world)
-      for (const auto& [b, role] : list) all = all.united(b);
-    // Sweeps `b` along `dir` out past everything in the design.
-    const auto sweep = [&](Box b, Direction dir) {
-      const int ax = axis(dir);
-      if (sign(dir) > 0) b.max[ax] = std::max(b.max[ax], all.max[ax] + 1); else b.min[ax] = std::min(b.min[ax], all.min[ax] - 1);
-      return b;
-    };
+    const std::vector<std::vector<std::pair<Box, JointRole>>> world = added_in_world(dd, halves_of, added);
+    const Box all = design_extent(dd, world);
+    const auto sweep = [&](const Box& b, Direction dir) { return swept_past(b, dir, all); };
     const auto channel = [&](const Box& path, std::size_t into, JointRole role) {
       const Box& host = dd.cages[into].box;
-      if (!intersection(path, host).is_proper()) return;
+      if (!path.intersected(host).is_proper()) return;
       const Box pocket = pocket_for(path, host, clearance);
       if (!pocket.is_proper()) return;
       const HalfJointId any = halves_of[dd.cages[into].part.value].empty() ? HalfJointId{} : halves_of[dd.cages[into].part.value].front();

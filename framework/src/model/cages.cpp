@@ -31,15 +31,6 @@ void for_each_x_meeting_pair(const std::vector<Cage>& cages, F&& f) {
   }
 }
 
-Box intersection(const Box& a, const Box& b) {
-  Box r;
-  for (int ax = 0; ax < 3; ++ax) {
-    r.min[ax] = std::max(a.min[ax], b.min[ax]);
-    r.max[ax] = std::min(a.max[ax], b.max[ax]);
-  }
-  return r;
-}
-
 std::string quoted(const std::string& label) { return "'" + label + "'"; }
 
 // Labels may be empty in a broken design; messages still have to say which cage they mean.
@@ -158,7 +149,7 @@ std::vector<CageProblem> validate_cages(const DesignCages& design) {
   std::sort(overlapping.begin(), overlapping.end(),
             [](const auto& l, const auto& r) { return std::pair(l.second, l.first) < std::pair(r.second, r.first); });
   for (const auto& [i, j] : overlapping) {
-    const Box common = intersection(cages[i].box, cages[j].box);
+    const Box common = cages[i].box.intersected(cages[j].box);
     problems.push_back({Kind::Overlap, id_at(j), id_at(i), common,
                         "cage " + cage_name(cages[j], j) + " overlaps cage " + cage_name(cages[i], i) + " in " +
                             format_mm(common) + " mm; cages may touch but not overlap"});

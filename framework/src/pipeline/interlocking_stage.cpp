@@ -80,8 +80,8 @@ std::shared_ptr<const PlanningProblem> InterlockingStage::make_problem(const Dec
   // The bipartite correspondence graphs are the co-decomposition's working state, not part of
   // the result planned on; strategies copy problems often (association breaks), so they go.
   p->decomposition.pairs.clear();
-  p->model = build_joint_graph(p->decomposition, catalog_);
-  p->catalog = catalog_;
+  p->model = build_joint_graph(p->decomposition, catalog_.entries);
+  p->catalog = catalog_.entries;
   p->stability = stability_;
   p->max_keys = max_keys_;
   p->decomposition_rank = rank;
@@ -97,18 +97,7 @@ std::shared_ptr<const PlanningProblem> InterlockingStage::make_problem(const Dec
 void InterlockingStage::run(Context& ctx) {
   const auto start = std::chrono::steady_clock::now();
   // The catalog: each joints.* plugin with its default options.
-  joint_plugins_.clear();
-  catalog_.clear();
-  const Registry& registry = ctx.registry();
-  for (const std::string& name : joint_names_) {
-    config::Diagnostics diags;
-    std::unique_ptr<Plugin> made = registry.get(name).create(YAML::Node(), ctx.config().file, full_name_, diags);
-    diags.throw_if_any();
-    const JointType* type = dynamic_cast<const JointType*>(made.get());
-    if (!type) throw std::logic_error(name + " is not a JointType");
-    catalog_.push_back({name, type});
-    joint_plugins_.push_back(std::move(made));
-  }
+  catalog_ = make_joint_catalog(ctx.registry(), joint_names_, full_name_, ctx.config().file);
   {
     config::Diagnostics diags;
     stability_ = config::load_functional_stability(ctx.config(), diags);

@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "rif/io/xml.hpp"
 #include "rif/analysis/disassembly.hpp"
 #include "rif/io/files.hpp"
 #include "rif/plugin/registry.hpp"
@@ -169,20 +170,7 @@ std::string num(double v) {
   return s == "-0" ? "0" : s;
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using io::xml_escape;
 
 // A colour per common part (shared by its instances), from the part's name.
 std::array<int, 3> colour_of(const std::string& name) {

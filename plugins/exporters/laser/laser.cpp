@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rif/io/xml.hpp"
 #include "rif/io/files.hpp"
 #include "rif/model/cages.hpp"
 #include "rif/plugin/registry.hpp"
@@ -58,20 +59,7 @@ std::vector<Point2> drop_collinear(const std::vector<Point2>& p) {
 
 std::string mm(Length units) { return format_mm(units); }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+using io::xml_escape;
 
 Length to_units(double millimetres) { return static_cast<Length>(std::llround(millimetres * kUnitsPerMm)); }
 

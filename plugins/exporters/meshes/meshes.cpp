@@ -14,6 +14,7 @@
 #include "rif/io/files.hpp"
 #include "rif/io/mesh_write.hpp"
 #include "rif/model/build_solids.hpp"
+#include "rif/pipeline/joint_catalog.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "rif/model/joint_type.hpp"
 #include "rif/plugin/registry.hpp"
@@ -74,26 +75,14 @@ void MeshesExporter::run(pipeline::Context& ctx) {
   std::set<std::string> names;
   for (const PlannedHalfJoint& h : plan.half_joints)
     if (h.type != "joint") names.insert(h.type);
-  std::vector<std::unique_ptr<Plugin>> owned;
-  std::vector<JointCatalogEntry> catalog;
-  for (const std::string& name : names) {
-    const Registry& registry = ctx.registry();
-    const PluginInfo* info = registry.find(name);
-    if (info == nullptr || info->kind != PluginKind::Joint)
-      throw std::runtime_error("exporters.meshes: the plan's joint type '" + name + "' is not a registered joints.* plugin");
-    config::Diagnostics diags;
-    std::unique_ptr<Plugin> made = info->create(YAML::Node(), ctx.config().file, "exporters.meshes", diags);
-    const auto* type = dynamic_cast<const JointType*>(made.get());
-    if (type == nullptr) throw std::runtime_error("exporters.meshes: could not make joint type '" + name + "': " + diags.format());
-    catalog.push_back({name, type});
-    owned.push_back(std::move(made));
-  }
+  const pipeline::JointCatalog catalog = pipeline::make_joint_catalog(
+      ctx.registry(), std::vector<std::string>(names.begin(), names.end()), "exporters.meshes", ctx.config().file);
 
   SolidOptions so;
   so.clearance = options_.clearance;
   so.swap_ground_tenons = options_.swap_ground_tenons;
   so.threads = ctx.threads();
-  PartSolids solids = build_part_solids(plan, catalog, so);
+  PartSolids solids = build_part_solids(plan, catalog.entries, so);
 
   const bool binary = options_.stl == "binary";
   const auto stl = [&](const TriangleMesh& m, const std::string& name) {

@@ -25,6 +25,13 @@ struct Box {
   bool overlaps_interior(const Box& other) const;
   /// The smallest box containing both.
   Box united(const Box& other) const;
+  /// The common part of both (improper when they share no volume).
+  Box intersected(const Box& other) const;
+  /// True when the common part is thicker than `tolerance` on every axis (with tolerance 0,
+  /// overlaps_interior): intersections no thicker than it count as touching.
+  bool overlaps_by_more_than(const Box& other, Length tolerance) const;
+  /// This box grown by `length` (>= 0) on its d side: the space it sweeps moving that far along d.
+  Box extended(Direction d, Length length) const;
   /// This box moved by t.
   Box translated(const Vec3i& t) const { return {min + t, max + t}; }
   constexpr auto operator<=>(const Box&) const = default;

@@ -37,6 +37,7 @@
 #include "rif/model/joint_plan.hpp"
 #include "rif/model/plan_geometry.hpp"
 #include "rif/model/joint_type.hpp"
+#include "rif/pipeline/joint_catalog.hpp"
 #include "rif/pipeline/stage.hpp"
 
 namespace rif::pipeline {
@@ -141,8 +142,7 @@ class InterlockingStage : public Stage {
   std::vector<std::string> joint_names_;
   bool geometry_check_ = true;
   // Filled at the start of run (needs the registry and the config).
-  mutable std::vector<std::unique_ptr<Plugin>> joint_plugins_;
-  mutable std::vector<JointCatalogEntry> catalog_;
+  mutable JointCatalog catalog_;
   mutable config::FunctionalStability stability_;
   mutable SolidOptions solid_options_;
 };

@@ -306,8 +306,7 @@ inline Decomposition leg_board_feet() {
   add_cage(d, 1, "board", box(0, 0, 100, 200, 20, 120), 1);
   add_cage(d, 1, "foot", box(20, 0, 0, 120, 20, 20), 2);
   add_cage(d, 1, "foot_left", box(-100, 0, 0, 0, 20, 20), 2);
-  const auto locations = joint_locations(d);
-  for (std::size_t p = 0; p < d.parts.size(); ++p) d.parts[p].joints = locations[p];
+  test::fill_joint_locations(d);
   return d;
 }
 

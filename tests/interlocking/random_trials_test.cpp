@@ -73,8 +73,7 @@ Decomposition frame_fixture() {
   add_design(d, "tee");
   add_cage(d, "bottom", box(0, 0, 0, 100, 20, 20), 0);
   add_cage(d, "post", box(40, 0, 20, 60, 20, 80), 1);
-  const auto locations = joint_locations(d);
-  for (std::size_t p = 0; p < d.parts.size(); ++p) d.parts[p].joints = locations[p];
+  test::fill_joint_locations(d);
   return d;
 }
 

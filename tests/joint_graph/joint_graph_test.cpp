@@ -28,14 +28,10 @@ using test::add_cage;
 using test::add_design;
 using test::add_part;
 using test::box;
+using test::fill_joint_locations;
 // A part of extent `size` (mm).
 // A cage of `design` filled by `part` with rotation `r`; the translation puts the part on `b`.
 // Merged joint locations as the decomposer computes them.
-void fill_joints(Decomposition& d) {
-  const auto locations = joint_locations(d);
-  for (std::size_t p = 0; p < d.parts.size(); ++p) d.parts[p].joints = locations[p];
-}
-
 void expect_consistent(const JointGraphModel& m, const Decomposition& d) {
   for (const std::string& p : check_joint_graph(m, d)) ADD_FAILURE() << p;
   EXPECT_TRUE(m.unresolved.empty());
@@ -65,7 +61,7 @@ Decomposition two_design_fixture() {
   add_design(d, "cross");
   add_cage(d, 1, "leg", box(0, 0, 0, 20, 20, 100), 0);
   add_cage(d, 1, "board", box(-90, 0, 100, 110, 20, 120), 1);
-  fill_joints(d);
+  fill_joint_locations(d);
   return d;
 }
 
@@ -162,7 +158,7 @@ TEST(JointGraph, PartJoinedToAnotherInstanceOfItself) {
   add_design(d, "rail");
   add_cage(d, 0, "left", box(0, 0, 0, 100, 20, 20), 0);
   add_cage(d, 0, "right", box(100, 0, 0, 200, 20, 20), 0);
-  fill_joints(d);
+  fill_joint_locations(d);
   const JointGraphModel m = build_joint_graph(d);
   expect_consistent(m, d);
   EXPECT_EQ(m.graph.half_joint_count(), 2u);
@@ -320,7 +316,7 @@ TEST(JointGraph, PoseChangeScorerMatchesRebuildsOnHandMadeFixtures) {
   add_design(rail, "rail");
   add_cage(rail, 0, "left", box(0, 0, 0, 100, 20, 20), 0);
   add_cage(rail, 0, "right", box(100, 0, 0, 200, 20, 20), 0);
-  fill_joints(rail);
+  fill_joint_locations(rail);
   EXPECT_EQ(expect_scorer_matches_rebuilds(rail, {{"joints.mortise_tenon", &type}}), 16u);
 }
 
@@ -333,7 +329,7 @@ TEST(JointGraph, PoseChangeScorerResolvesTheTurnedPartsContacts) {
   ASSERT_EQ(model.unresolved.size(), 1u);
   const PoseChangeScore got = PoseChangeScorer(model).score(d, PartId(2));
   Decomposition fixed = d;
-  fill_joints(fixed);
+  fill_joint_locations(fixed);
   const JointGraphModel want = build_joint_graph(fixed);
   EXPECT_EQ(got.half_joints, want.half_joints.size());
   EXPECT_EQ(got.infeasible_subgraphs, want.search.infeasible_subgraphs);

@@ -14,6 +14,7 @@
 #include "rif/model/joint_graph.hpp"
 #include "rif/model/joint_plan.hpp"
 #include "rif/model/joint_type.hpp"
+#include "support/decomposition_fixtures.hpp"
 #include "support/fixtures.hpp"
 
 namespace rif::solids_test {
@@ -21,54 +22,29 @@ namespace rif::solids_test {
 using test::box;
 using test::mm;
 
-inline Vec3i abs_size(const Vec3i& v) { return {std::abs(v.x), std::abs(v.y), std::abs(v.z)}; }
-
 struct Builder {
   Decomposition d;
 
   // A part of extent (sx, sy, sz) mm; returns its index.
   std::size_t part(double sx, double sy, double sz) {
-    DecompositionPart p;
-    p.id = PartId(static_cast<PartId::value_type>(d.parts.size()));
-    p.name = "P" + std::to_string(d.parts.size() + 1);
-    p.size = {mm(sx), mm(sy), mm(sz)};
-    d.parts.push_back(p);
+    test::add_part(d, sx, sy, sz);
     return d.parts.size() - 1;
   }
 
   // A new design; returns its index.
   std::size_t design(const std::string& name) {
-    d.designs.push_back(DecomposedDesign{});
-    d.designs.back().design = name;
+    test::add_design(d, name);
     return d.designs.size() - 1;
   }
 
   // A cage of `design` at `b` filled by `part` turned by `r`.
   void cage(std::size_t design, const std::string& label, const Box& b, std::size_t part, const Rotation& r = {}) {
-    DecomposedDesign& dd = d.designs[design];
-    DecomposedCage c;
-    c.id = CageId(static_cast<CageId::value_type>(dd.cages.size()));
-    c.label = label;
-    c.box = b;
-    c.origin = c.id;
-    c.reference = b;
-    c.part = PartId(static_cast<PartId::value_type>(part));
-    const Vec3i size = d.parts[part].size;
-    const Box turned = r.apply(Box{{0, 0, 0}, size});
-    c.pose = Transform{r, b.min - turned.min};
-    EXPECT_EQ(c.pose.apply(Box{{0, 0, 0}, size}), b) << label << ": the part does not fit the cage";
-    for (const Rotation& q : Rotation::all())
-      if (abs_size(q.apply(size)) == b.size()) c.candidate_poses.push_back(q);
-    dd.cages.push_back(c);
-    auto& uses = d.parts[part].designs;
-    const DesignId id(static_cast<DesignId::value_type>(design));
-    if (uses.empty() || uses.back() != id) uses.push_back(id);
+    test::add_cage(d, design, label, b, part, r);
   }
 
   // Fills the parts' joint locations and returns the decomposition.
   Decomposition done() {
-    const auto locations = joint_locations(d);
-    for (std::size_t p = 0; p < d.parts.size(); ++p) d.parts[p].joints = locations[p];
+    test::fill_joint_locations(d);
     return d;
   }
 };

@@ -22,6 +22,13 @@ inline void add_part(Decomposition& d, double sx, double sy, double sz) {
   d.parts.push_back(p);
 }
 
+/// Fills every part's merged joint locations from the cages (what the decomposer's
+/// post-processing leaves in DecompositionPart::joints).
+inline void fill_joint_locations(Decomposition& d) {
+  const auto locations = joint_locations(d);
+  for (std::size_t p = 0; p < d.parts.size(); ++p) d.parts[p].joints = locations[p];
+}
+
 /// Adds an empty design.
 inline void add_design(Decomposition& d, const std::string& name) {
   d.designs.push_back(DecomposedDesign{});

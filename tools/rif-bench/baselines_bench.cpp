@@ -19,6 +19,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bench_support.hpp"
 #include "rif/analysis/plan_check.hpp"
 #include "rif/analysis/random_trials.hpp"
 #include "rif/config/diagnostics.hpp"
@@ -61,14 +62,7 @@ std::size_t env_size(const char* name, std::size_t fallback) {
   return x >= 1 ? static_cast<std::size_t>(x) : fallback;
 }
 
-const rif::Registry& registry() {
-  static const rif::Registry r = [] {
-    rif::Registry reg;
-    rif::plugins::register_all(reg);
-    return reg;
-  }();
-  return r;
-}
+const rif::Registry& registry() { return rif::bench::registry(); }
 
 // One experiment's decomposition, model and checker, made once per process.
 struct Problem {

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "rif/analysis/random_trials.hpp"
 #include "rif/config/constraints.hpp"
 #include "rif/model/joint_plan.hpp"
@@ -33,26 +34,15 @@
 
 namespace {
 
-struct PlanExperiment {
-  const char* name;
-  double paper_seconds;  // Table 1, T-co-C
-};
+using PlanExperiment = rif::bench::PaperExperiment;
 
-const std::vector<PlanExperiment>& plan_experiments() {
-  static const std::vector<PlanExperiment> list = {
-      {"step_ladder_chair", 0.7},      {"bookshelves", 1.1},  {"bed_cot_desk", 0.5},
-      {"ladder_stool_hand_truck", 35.6}, {"bookshelf_table_chairs", 493.8}, {"office_boxes", 272.2},
-      {"shoe_rack_laundry_box", 2.3},
-  };
-  return list;
-}
+const std::vector<PlanExperiment>& plan_experiments() { return rif::bench::paper_experiments(); }
 
 void BM_CoConstruction(benchmark::State& state) {
   const PlanExperiment& e = plan_experiments().at(static_cast<std::size_t>(state.range(0)));
-  state.SetLabel(e.name);
-  rif::Registry registry;
-  rif::plugins::register_all(registry);
-  const std::string config = std::string(RIF_SOURCE_DIR) + "/configs/" + e.name + ".yaml";
+  state.SetLabel(e.config);
+  const rif::Registry& registry = rif::bench::registry();
+  const std::string config = std::string(RIF_SOURCE_DIR) + "/configs/" + e.config + ".yaml";
   double seconds = 0, runs = 0, keys = 0, breaks = 0, rank = 0, geometry_seconds = 0, geometry_tests = 0;
   std::unique_ptr<rif::pipeline::ExperimentRun> last;
   for (auto _ : state) {
@@ -100,10 +90,10 @@ void BM_CoConstruction(benchmark::State& state) {
   state.counters["b2_trials"] = static_cast<double>(b2.trials);
   state.counters["b2_first_valid_seconds"] = found ? b2.first_valid_seconds : 0.0;
   state.counters["co_over_b2"] = found && b2.first_valid_seconds > 0 ? (seconds / runs) / b2.first_valid_seconds : 0.0;
-  state.counters["paper_seconds"] = e.paper_seconds;
+  state.counters["paper_seconds"] = e.co_construction_seconds;
   state.counters["geometry_seconds"] = runs > 0 ? geometry_seconds / runs : 0.0;
   state.counters["geometry_tests"] = geometry_tests;
-  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.paper_seconds : 0.0;
+  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.co_construction_seconds : 0.0;
   state.counters["max_keys"] = keys;
   state.counters["association_breaks"] = breaks;
   state.counters["decomposition_rank"] = rank;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "rif/config/diagnostics.hpp"
@@ -28,26 +29,9 @@
 
 namespace {
 
-struct Experiment {
-  const char* name;
-  std::vector<const char*> designs;
-  int paper_parts;                         // Table 1, #C
-  double paper_seconds;                    // Table 1, T-co-D
-  std::vector<std::string> together = {};  // designs standing at once (the stage's `together`)
-};
+using Experiment = rif::bench::PaperExperiment;
 
-const std::vector<Experiment>& experiments() {
-  static const std::vector<Experiment> list = {
-      {"step_ladder_chair", {"step_ladder", "chair"}, 9, 0.4},
-      {"bookshelves", {"bookshelf_1", "bookshelf_2", "bookshelf_3", "bookshelf_4"}, 8, 2.7},
-      {"bed_cot_desk", {"bed", "cot", "desk"}, 11, 0.6},
-      {"ladder_stool_truck", {"ladder", "stool", "hand_truck"}, 11, 24.8},
-      {"bookshelf_table_chairs", {"bookshelf", "table", "chair_1", "chair_2"}, 16, 275.0, {"table chair_1 chair_2"}},
-      {"office_boxes", {"office_box_1", "office_box_2", "office_box_3"}, 11, 38.0},
-      {"shoe_rack_laundry_box", {"shoe_rack", "laundry_box"}, 10, 0.5},
-  };
-  return list;
-}
+const std::vector<Experiment>& experiments() { return rif::bench::paper_experiments(); }
 
 rif::CageSet load(const Experiment& e) {
   rif::CageSet set;
@@ -62,7 +46,7 @@ rif::CageSet load(const Experiment& e) {
 
 void BM_Decomposition(benchmark::State& state) {
   const Experiment& e = experiments().at(static_cast<std::size_t>(state.range(0)));
-  state.SetLabel(e.name);
+  state.SetLabel(e.config);
   const rif::CageSet cages = load(e);
   rif::plugins::decomposers::BipartiteDecomposer::Options options;
   options.together = e.together;
@@ -74,8 +58,8 @@ void BM_Decomposition(benchmark::State& state) {
     benchmark::DoNotOptimize(d.stats.common_parts);
   }
   state.counters["common_parts"] = static_cast<double>(d.stats.common_parts);
-  state.counters["paper_parts"] = e.paper_parts;
-  state.counters["paper_seconds"] = e.paper_seconds;
+  state.counters["paper_parts"] = e.common_parts;
+  state.counters["paper_seconds"] = e.co_decomposition_seconds;
   state.counters["unmatched"] = static_cast<double>(d.unmatched.size());
   state.counters["objective"] = d.stats.objective;
 }
@@ -85,7 +69,7 @@ BENCHMARK(BM_Decomposition)->DenseRange(0, 6)->MeasureProcessCPUTime()->UseRealT
 // One run of steps 1 to 4 on one thread, without post-processing: the unit the 32 runs share.
 void BM_DecompositionSingleRun(benchmark::State& state) {
   const Experiment& e = experiments().at(static_cast<std::size_t>(state.range(0)));
-  state.SetLabel(e.name);
+  state.SetLabel(e.config);
   const rif::CageSet cages = load(e);
   rif::plugins::decomposers::BipartiteDecomposer::Options options;
   options.together = e.together;
@@ -101,15 +85,11 @@ BENCHMARK(BM_DecompositionSingleRun)->DenseRange(0, 6)->Unit(benchmark::kMicrose
 
 // The shipped config of each experiment, up to its decomposition stage ("decomp").
 void BM_DecompositionMeshExperiment(benchmark::State& state) {
-  static const std::vector<std::string> configs = {"step_ladder_chair",      "bookshelves",  "bed_cot_desk",
-                                                   "ladder_stool_hand_truck", "bookshelf_table_chairs",
-                                                   "office_boxes",           "shoe_rack_laundry_box"};
   const std::size_t i = static_cast<std::size_t>(state.range(0));
   const Experiment& e = experiments().at(i);
-  state.SetLabel(configs.at(i));
-  rif::Registry registry;
-  rif::plugins::register_all(registry);
-  const std::string config = std::string(RIF_SOURCE_DIR) + "/configs/" + configs.at(i) + ".yaml";
+  state.SetLabel(std::string(e.config));
+  const rif::Registry& registry = rif::bench::registry();
+  const std::string config = std::string(RIF_SOURCE_DIR) + "/configs/" + std::string(e.config) + ".yaml";
   double seconds = 0, runs = 0, parts = 0, unmatched = 0;
   for (auto _ : state) {
     rif::pipeline::RunOptions options;
@@ -126,9 +106,9 @@ void BM_DecompositionMeshExperiment(benchmark::State& state) {
     unmatched = static_cast<double>(d.unmatched.size());
   }
   state.counters["common_parts"] = parts;
-  state.counters["paper_parts"] = e.paper_parts;
-  state.counters["paper_seconds"] = e.paper_seconds;
-  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.paper_seconds : 0.0;
+  state.counters["paper_parts"] = e.common_parts;
+  state.counters["paper_seconds"] = e.co_decomposition_seconds;
+  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.co_decomposition_seconds : 0.0;
   state.counters["unmatched"] = unmatched;
 }
 BENCHMARK(BM_DecompositionMeshExperiment)->DenseRange(0, 6)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);

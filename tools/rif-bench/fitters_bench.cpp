@@ -16,6 +16,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "bench_support.hpp"
 #include "plugins/cage_fitters/plane_grid/plane_grid.hpp"
 #include "plugins/cage_fitters/voxel/voxel.hpp"
 #include "rif/config/diagnostics.hpp"
@@ -49,14 +50,7 @@ std::vector<Design> shipped_designs() {
   return out;
 }
 
-const rif::Registry& registry() {
-  static const rif::Registry r = [] {
-    rif::Registry reg;
-    rif::plugins::register_all(reg);
-    return reg;
-  }();
-  return r;
-}
+const rif::Registry& registry() { return rif::bench::registry(); }
 
 // The IoU of the cages' union against the mesh, on cell-centre samples.
 double iou(const rif::MeshQuery& mesh, const std::vector<rif::Box>& boxes) {

@@ -22,6 +22,7 @@
 #include "plugins/cage_fitters/yaml/yaml.hpp"
 #include "plugins/decomposers/bipartite/bipartite.hpp"
 #include "plugins/exporters/meshes/meshes.hpp"
+#include "bench_support.hpp"
 #include "plugins/joints/bridle/bridle.hpp"
 #include "plugins/joints/dovetail/dovetail.hpp"
 #include "plugins/joints/halved/halved.hpp"
@@ -37,24 +38,9 @@
 
 namespace {
 
-struct Experiment {
-  const char* name;
-  std::vector<const char*> designs;
-  std::vector<std::string> together = {};
-};
+using Experiment = rif::bench::PaperExperiment;
 
-const std::vector<Experiment>& experiments() {
-  static const std::vector<Experiment> list = {
-      {"step_ladder_chair", {"step_ladder", "chair"}},
-      {"bookshelves", {"bookshelf_1", "bookshelf_2", "bookshelf_3", "bookshelf_4"}},
-      {"bed_cot_desk", {"bed", "cot", "desk"}},
-      {"ladder_stool_truck", {"ladder", "stool", "hand_truck"}},
-      {"bookshelf_table_chairs", {"bookshelf", "table", "chair_1", "chair_2"}, {"table chair_1 chair_2"}},
-      {"office_boxes", {"office_box_1", "office_box_2", "office_box_3"}},
-      {"shoe_rack_laundry_box", {"shoe_rack", "laundry_box"}},
-  };
-  return list;
-}
+const std::vector<Experiment>& experiments() { return rif::bench::paper_experiments(); }
 
 struct Catalog {
   rif::plugins::joints::MortiseTenon mortise_tenon{rif::plugins::joints::MortiseTenon::Options{}};
@@ -135,20 +121,16 @@ void counters(benchmark::State& state, const rif::JointPlan& plan, const rif::Pa
 // The whole stage: solids, meshes and every file, with `threads` workers.
 void BM_SolidsExport(benchmark::State& state) {
   const std::size_t i = static_cast<std::size_t>(state.range(0));
-  state.SetLabel(experiments().at(i).name);
+  state.SetLabel(experiments().at(i).config);
   const Fixture& f = fixture(i);
   if (f.subgraphs_without_choice != 0) {
     state.SkipWithError("a subgraph has no direction the catalog allows");
     return;
   }
-  static const rif::Registry registry = [] {
-    rif::Registry r;
-    rif::plugins::register_all(r);
-    return r;
-  }();
+  const rif::Registry& registry = rif::bench::registry();
   const std::string out = (std::filesystem::temp_directory_path() / "rif-solids-bench").string();
   rif::config::ExperimentConfig config;
-  config.name = experiments().at(i).name;
+  config.name = experiments().at(i).config;
   rif::pipeline::RunOptions run;
   run.output_dir = out;
   run.registry = &registry;
@@ -174,7 +156,7 @@ BENCHMARK(BM_SolidsExport)
 // The exact box solids and the checks only (what a planner scoring plans would pay).
 void BM_SolidsBoxesOnly(benchmark::State& state) {
   const std::size_t i = static_cast<std::size_t>(state.range(0));
-  state.SetLabel(experiments().at(i).name);
+  state.SetLabel(experiments().at(i).config);
   const Fixture& f = fixture(i);
   if (f.subgraphs_without_choice != 0) {
     state.SkipWithError("a subgraph has no direction the catalog allows");

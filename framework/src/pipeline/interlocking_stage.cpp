@@ -132,7 +132,7 @@ void InterlockingStage::run(Context& ctx) {
     throw std::logic_error(msg.str());
   }
   // So do the part solids: a plan whose solids would fail `rif verify` is not a plan.
-  if (geometry_check_) {
+  if (geometry_check_ && !outcome.solids_hold) {
     const auto settle_start = std::chrono::steady_clock::now();
     const PlanGeometryVerdict v = settle_plan_geometry(plan, p.catalog, solid_options_);
     // Part of the stage's time, but geometry rather than joint planning: counted with the

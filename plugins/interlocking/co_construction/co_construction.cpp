@@ -34,6 +34,8 @@ struct GeometryGate {
   std::size_t rejected = 0;
   double seconds = 0.0;
   std::string last_problem;
+  // The last plan that passed as it was (no disassembly replanned on its solids).
+  std::vector<DirectionCode> held;
   std::size_t rejected_in_search = 0;
   bool capped = false;
 
@@ -50,7 +52,10 @@ struct GeometryGate {
       const PlanGeometryVerdict v = p.geometry_problem(codes);
       seconds += since(t);
       ++tested;
-      if (!v.problem) return true;
+      if (!v.problem) {
+        if (v.replanned.empty()) held.assign(codes.begin(), codes.end());
+        return true;
+      }
       ++rejected;
       last_problem = *v.problem;
       if (++rejected_in_search >= limit) capped = true;
@@ -582,6 +587,7 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
       out = std::move(again);
     }
   }
+  out.solids_hold = !out.codes.empty() && out.codes == gate.held;
   out.stats.figures.push_back({"geometry_tests", static_cast<double>(gate.tested)});
   out.stats.figures.push_back({"geometry_rejections", static_cast<double>(gate.rejected)});
   out.stats.figures.push_back({"geometry_seconds", gate.seconds});

@@ -105,6 +105,10 @@ struct PlanOutcome {
   PlanSearchStats stats;
   /// Why no plan was found, when codes is empty.
   std::string failure;
+  /// The strategy tested exactly `codes` with PlanningProblem::geometry_problem and they passed
+  /// with the joint model's own disassembly (no design replanned): the stage does not build the
+  /// same solids again.
+  bool solids_hold = false;
 };
 
 /// The base of interlocking.* stages (see the file comment).

@@ -8,7 +8,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -180,10 +179,11 @@ UndesirableReport report_of(const JointPlan& plan, const PlanFacts& f, const std
 // the same boxes several times, and each repeat would cost a Boolean operation.
 struct CutterSet {
   std::vector<PartCutter> list;
-  std::set<std::tuple<std::uint32_t, int, Box>> seen;
   void add(HalfJointId h, CutterOp op, const Box& box, JointRole role) {
     if (!box.is_proper()) return;
-    if (!seen.insert({h.value, int(op), box}).second) return;
+    // A part has tens of cutters: a scan is cheaper than a tree node per cutter.
+    for (const PartCutter& c : list)
+      if (c.box == box && c.op == op && c.half_joint == h) return;
     list.push_back(PartCutter{h, op, box, role});
   }
 };
@@ -206,6 +206,46 @@ void drop_covered(std::vector<Box>& boxes) {
     if (!covered) kept.push_back(boxes[i]);
   }
   boxes = std::move(kept);
+}
+
+// The box holding every box of `list`; nullopt for an empty list.
+std::optional<Box> bounds_of(const std::vector<AddedBox>& list) {
+  if (list.empty()) return std::nullopt;
+  Box all = list.front().local;
+  for (const AddedBox& a : list) all = all.united(a.local);
+  return all;
+}
+
+// Whether `a` and `b` (nullopt: nothing) share volume.
+bool meet(const std::optional<Box>& a, const std::optional<Box>& b) {
+  return a && b && a->intersected(*b).is_proper();
+}
+
+// `b` grown by `by` on every side.
+Box grown(Box b, Length by) {
+  for (int ax = 0; ax < 3; ++ax) {
+    b.min[ax] -= by;
+    b.max[ax] += by;
+  }
+  return b;
+}
+
+// Cuts `cut` (in the list's frame) out of every box of `list`, keeping each piece once. A list
+// whose boxes are all proper and none of which meets `cut` is left as it is, without a pass:
+// the lists never hold a box twice, so the pass would give it back unchanged. part_cutters
+// makes this call many thousand times per plan, nearly always for a cut far from the list.
+void cut_out(std::vector<AddedBox>& list, const Box& cut) {
+  const bool untouched = std::all_of(list.begin(), list.end(), [&](const AddedBox& a) {
+    return a.local.is_proper() && !a.local.intersected(cut).is_proper();
+  });
+  if (untouched) return;
+  std::vector<AddedBox> next;
+  for (const AddedBox& a : list)
+    for (const Box& piece : subtract(a.local, cut)) {
+      const AddedBox b{piece, a.pocket_role, a.role};
+      if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
+    }
+  list = std::move(next);
 }
 
 // One planned joint with its cutters, both ways where the type can exchange its roles.
@@ -266,6 +306,31 @@ std::vector<std::vector<std::pair<Box, JointRole>>> added_in_world(const Decompo
       for (const AddedBox& a : added[h.value]) world[ci].push_back({c.pose.apply(a.local), a.pocket_role});
   }
   return world;
+}
+
+// Per cage of a design, the world boxes holding the material added to each half joint of its
+// part (in halves_of order; nullopt: none) and to all of them.
+struct HalfBounds {
+  std::vector<std::vector<std::optional<Box>>> of_half;
+  std::vector<std::optional<Box>> of_cage;
+};
+
+HalfBounds half_bounds(const DecomposedDesign& dd, const std::vector<std::vector<HalfJointId>>& halves_of,
+                       const std::vector<std::vector<AddedBox>>& added) {
+  HalfBounds out;
+  out.of_half.resize(dd.cages.size());
+  out.of_cage.resize(dd.cages.size());
+  for (std::size_t ci = 0; ci < dd.cages.size(); ++ci) {
+    const DecomposedCage& c = dd.cages[ci];
+    if (c.part.value >= halves_of.size()) continue;
+    for (const HalfJointId h : halves_of[c.part.value]) {
+      std::optional<Box> world;
+      if (const std::optional<Box> local = bounds_of(added[h.value])) world = c.pose.apply(*local);
+      out.of_half[ci].push_back(world);
+      if (world) out.of_cage[ci] = out.of_cage[ci] ? out.of_cage[ci]->united(*world) : *world;
+    }
+  }
+  return out;
 }
 
 // The box holding every cage of `dd` and all the material added to them (`world`).
@@ -358,20 +423,12 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       const DecomposedCage& c = dd.cages[ci];
       if (c.part.value >= halves_of.size()) continue;
       const Transform inv = c.pose.inverse();
-      for (const HalfJointId h : halves_of[c.part.value]) {
-        std::vector<AddedBox>& list = added[h.value];
-        for (std::size_t oi = 0; oi < n; ++oi) {
-          if (oi == ci || jointed.count({ci, oi})) continue;
-          const Box other = inv.apply(dd.cages[oi].box);
-          std::vector<AddedBox> next;
-          for (const AddedBox& a : list)
-            for (const Box& piece : subtract(a.local, other)) {
-              const AddedBox b{piece, a.pocket_role, a.role};
-              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
-            }
-          list = std::move(next);
-        }
-      }
+      // The cages this one has no joint with, in its part's frame.
+      std::vector<Box> others;
+      for (std::size_t oi = 0; oi < n; ++oi)
+        if (oi != ci && !jointed.count({ci, oi})) others.push_back(inv.apply(dd.cages[oi].box));
+      for (const HalfJointId h : halves_of[c.part.value])
+        for (const Box& other : others) cut_out(added[h.value], other);
     }
   }
   // Two tenons side by side in one partner keep a wall between their pockets: without it one
@@ -399,30 +456,25 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         for (const HalfJointId h : halves_of[c.part.value])
           if ((used.count({ci, h.value}) != 0) == (pass == 0) && !added[h.value].empty()) order.push_back({ci, h});
       }
+    // Each entry's material in the world, and that grown by the wall: cuts only take material
+    // away, so bounds taken before the loop hold all through it.
+    std::vector<std::optional<Box>> bounds(order.size()), reach(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (const std::optional<Box> local = bounds_of(added[order[k].second.value])) {
+        bounds[k] = dd.cages[order[k].first].pose.apply(*local);
+        reach[k] = grown(*bounds[k], gap);
+      }
+    }
     for (std::size_t k = 1; k < order.size(); ++k) {
       const auto [ck, hk] = order[k];
       const Transform inv = dd.cages[ck].pose.inverse();
       for (std::size_t m = 0; m < k; ++m) {
         const auto [cm, hm] = order[m];
         if (dd.cages[cm].part == dd.cages[ck].part) continue;  // one board: never two of it at one place
+        if (!meet(bounds[k], reach[m])) continue;
         std::vector<Box> others;
-        for (const AddedBox& a : added[hm.value]) {
-          Box o = inv.apply(dd.cages[cm].pose.apply(a.local));
-          for (int ax = 0; ax < 3; ++ax) {
-            o.min[ax] -= gap;
-            o.max[ax] += gap;
-          }
-          others.push_back(o);
-        }
-        for (const Box& other : others) {
-          std::vector<AddedBox> next;
-          for (const AddedBox& a : added[hk.value])
-            for (const Box& piece : subtract(a.local, other)) {
-              const AddedBox b{piece, a.pocket_role, a.role};
-              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
-            }
-          added[hk.value] = std::move(next);
-        }
+        for (const AddedBox& a : added[hm.value]) others.push_back(grown(inv.apply(dd.cages[cm].pose.apply(a.local)), gap));
+        for (const Box& other : others) cut_out(added[hk.value], other);
       }
     }
   }
@@ -444,27 +496,33 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
     const auto sweep = [&](const Box& b, Direction dir) { return swept_past(b, dir, all); };
     // Cuts `path` (world) out of the added material of half joint `h` on cage `c`.
     const auto clip = [&](std::size_t c, HalfJointId h, const Box& path) {
-      const Box local = dd.cages[c].pose.inverse().apply(path);
-      std::vector<AddedBox> next;
-      for (const AddedBox& a : added[h.value])
-        for (const Box& piece : subtract(a.local, local)) {
-          const AddedBox b{piece, a.pocket_role, a.role};
-          if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
-        }
-      added[h.value] = std::move(next);
+      cut_out(added[h.value], dd.cages[c].pose.inverse().apply(path));
     };
+    // The world boxes holding the material of each half joint of each cage's part, and of the
+    // whole part: cuts only take material away, so bounds taken now hold all through the design.
+    const HalfBounds bounds = half_bounds(dd, halves_of, added);
     for (const RemovalStep& step : removal_steps(plan.designs[di].disassembly, n)) {
       const DisassemblyMove& m = *step.move;
       for (const std::size_t g : m.parts) {
-        if (dd.cages[g].part.value >= halves_of.size()) continue;
+        if (dd.cages[g].part.value >= halves_of.size() || !bounds.of_cage[g]) continue;
+        const Box leaving_sweep = sweep(*bounds.of_cage[g], m.direction);
         for (const std::size_t st : step.staying) {
           if (dd.cages[st].part.value >= halves_of.size()) continue;
+          // Nothing below happens when the leaving part's material, swept, misses the staying
+          // part's box and material.
+          if (!leaving_sweep.intersected(dd.cages[st].box).is_proper() && !meet(leaving_sweep, bounds.of_cage[st]))
+            continue;
           // A leaving tenon that would run into a staying part it is not in: a channel there
           // would cut that part through (and may open the mortises that hold it), so the
           // tenon gives way instead.
           const Box& host = dd.cages[st].box;
-          for (const HalfJointId hg : halves_of[dd.cages[g].part.value]) {
-            if (!clip_leaving) break;
+          const std::vector<HalfJointId>& leaving_halves = halves_of[dd.cages[g].part.value];
+          const std::vector<HalfJointId>& staying_halves = halves_of[dd.cages[st].part.value];
+          for (std::size_t ig = 0; ig < leaving_halves.size() && clip_leaving; ++ig) {
+            const HalfJointId hg = leaving_halves[ig];
+            // Nothing to cut back when the material's whole sweep misses the host.
+            const std::optional<Box>& bg = bounds.of_half[g][ig];
+            if (!bg || !sweep(*bg, m.direction).intersected(host).is_proper()) continue;
             const std::vector<AddedBox> ag = added[hg.value];
             for (const AddedBox& a : ag) {
               const Box wa = dd.cages[g].pose.apply(a.local);
@@ -472,8 +530,14 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
               clip(g, hg, sweep(host, opposite(m.direction)));
             }
           }
-          for (const HalfJointId hg : halves_of[dd.cages[g].part.value])
-            for (const HalfJointId hs : halves_of[dd.cages[st].part.value]) {
+          for (std::size_t ig = 0; ig < leaving_halves.size(); ++ig) {
+            const std::optional<Box>& bg = bounds.of_half[g][ig];
+            if (!bg) continue;
+            const Box swept_g = sweep(*bg, m.direction);
+            for (std::size_t is = 0; is < staying_halves.size(); ++is) {
+              // No two boxes meet when the sweep of all of hg's material misses all of hs's.
+              if (!meet(swept_g, bounds.of_half[st][is])) continue;
+              const HalfJointId hg = leaving_halves[ig], hs = staying_halves[is];
               const bool ug = used.count({g, hg.value}) != 0, us = used.count({st, hs.value}) != 0;
               const bool clip_staying = ug && !us;
               // Work on copies: clip changes the lists.
@@ -486,6 +550,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
                   else clip(g, hg, sweep(wb, opposite(m.direction)));
                 }
             }
+          }
         }
       }
     }
@@ -530,11 +595,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
           if (ek.design == em.design) continue;  // within a design: done above
           const DecomposedDesign& dk = d.designs[ek.design];
           if (d.designs[em.design].cages[em.cage_x].part == dk.cages[ek.cage_x].part) continue;
-          Box o = em.in_host;
-          for (int ax = 0; ax < 3; ++ax) {
-            o.min[ax] -= gap;
-            o.max[ax] += gap;
-          }
+          const Box o = grown(em.in_host, gap);
           if (!o.intersected(ek.in_host).is_proper()) continue;
           // Tenons that share room in the partner (of parts taking each other's place in two
           // designs) share one pocket: nothing to keep apart.
@@ -542,14 +603,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
           const std::size_t id = choice.cross_seen++;
           if (id >= choice.cross.size() || !choice.cross[id]) continue;
           // o in the frame of ek's part: host frame -> world of ek's design -> ek's part.
-          const Box local = dk.cages[ek.cage_x].pose.inverse().apply(dk.cages[ek.cage_y].pose.apply(o));
-          std::vector<AddedBox> next;
-          for (const AddedBox& a : added[ek.half.value])
-            for (const Box& piece : subtract(a.local, local)) {
-              const AddedBox b{piece, a.pocket_role, a.role};
-              if (piece.is_proper() && std::find(next.begin(), next.end(), b) == next.end()) next.push_back(b);
-            }
-          added[ek.half.value] = std::move(next);
+          cut_out(added[ek.half.value], dk.cages[ek.cage_x].pose.inverse().apply(dk.cages[ek.cage_y].pose.apply(o)));
         }
   }
   for (const PlannedHalfJoint& h : plan.half_joints)
@@ -571,9 +625,12 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         const Transform to_y = cage[y]->pose.inverse();
         const Direction leaving = x == 0 ? j.free_of_a : opposite(j.free_of_a);
         const Box& host = cage[y]->box;
+        // The host in x's part frame: boxes that miss it are not in this partner at all.
+        const Box host_local = cage[x]->pose.inverse().apply(host);
         std::vector<const AddedBox*> entering;
         for (const HalfJointId hx : halves_of[cage[x]->part.value])
-          for (const AddedBox& a : added[hx.value]) entering.push_back(&a);
+          for (const AddedBox& a : added[hx.value])
+            if (a.local.intersected(host_local).is_proper()) entering.push_back(&a);
         for (const AddedBox* ap : entering) {
           const AddedBox& a = *ap;
           Box swept = cage[x]->pose.apply(a.local);
@@ -615,14 +672,20 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       const HalfJointId any = halves_of[dd.cages[into].part.value].empty() ? HalfJointId{} : halves_of[dd.cages[into].part.value].front();
       cutters[dd.cages[into].part.value].add(any, CutterOp::Remove, dd.cages[into].pose.inverse().apply(pocket), role);
     };
+    // Per cage, the box holding its material (improper: none), to skip pairs that cannot meet.
+    std::vector<Box> held(n, Box{});
+    for (std::size_t c = 0; c < n; ++c)
+      for (std::size_t k = 0; k < world[c].size(); ++k) held[c] = k == 0 ? world[c][k].first : held[c].united(world[c][k].first);
     for (const RemovalStep& step : removal_steps(plan.designs[di].disassembly, n)) {
       const DisassemblyMove& m = *step.move;
       for (const std::size_t s : step.staying) {
         for (const std::size_t g : m.parts) {
           // A staying tenon, met by a leaving part: relative to it, the tenon moves the other way.
-          for (const auto& [b, role] : world[s]) channel(sweep(b, opposite(m.direction)), g, role);
+          if (!world[s].empty() && sweep(held[s], opposite(m.direction)).intersected(dd.cages[g].box).is_proper())
+            for (const auto& [b, role] : world[s]) channel(sweep(b, opposite(m.direction)), g, role);
           // A leaving tenon, running into a part that stays.
-          for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
+          if (!world[g].empty() && sweep(held[g], m.direction).intersected(dd.cages[s].box).is_proper())
+            for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
         }
       }
     }
@@ -640,15 +703,49 @@ void split_cutters(const std::vector<PartCutter>& cutters, std::vector<Box>& add
   drop_covered(removes);
 }
 
-std::vector<BoxSolid> box_solids(const Decomposition& d, const std::vector<CutterSet>& cutters) {
-  std::vector<BoxSolid> out(d.parts.size());
-  for (std::size_t i = 0; i < d.parts.size(); ++i) {
-    std::vector<Box> adds, removes;
-    split_cutters(cutters[i].list, adds, removes);
-    out[i] = make_box_solid(Box{{0, 0, 0}, d.parts[i].size}, adds, removes);
+// The exact box solids of parts by their cutters, remembered: build_part_solids weighs many
+// choices that change the cutters of a few parts only, and each solid is a grid to paint.
+class SolidCache {
+ public:
+  explicit SolidCache(const Decomposition& d) : d_(d), seen_(d.parts.size()) {}
+
+  std::vector<BoxSolid> solids(const std::vector<CutterSet>& cutters) {
+    std::vector<BoxSolid> out(d_.parts.size());
+    for (std::size_t i = 0; i < d_.parts.size(); ++i) {
+      // A solid depends on its cutters' operations and boxes, in order, alone.
+      const std::vector<PartCutter>& list = cutters[i].list;
+      const auto same_cuts = [&](const Entry& e) {
+        return std::equal(e.cuts.begin(), e.cuts.end(), list.begin(), list.end(),
+                          [](const std::pair<CutterOp, Box>& c, const PartCutter& p) { return c.first == p.op && c.second == p.box; });
+      };
+      std::vector<Entry>& seen = seen_[i];
+      const auto hit = std::find_if(seen.begin(), seen.end(), same_cuts);
+      if (hit != seen.end()) {
+        out[i] = hit->solid;
+        continue;
+      }
+      Entry key;
+      for (const PartCutter& c : list) key.cuts.emplace_back(c.op, c.box);
+      std::vector<Box> adds, removes;
+      split_cutters(list, adds, removes);
+      key.solid = make_box_solid(Box{{0, 0, 0}, d_.parts[i].size}, adds, removes);
+      out[i] = key.solid;
+      // A handful per part covers the choices weighed around the current one.
+      if (seen.size() >= kPerPart) seen.erase(seen.begin());
+      seen.push_back(std::move(key));
+    }
+    return out;
   }
-  return out;
-}
+
+ private:
+  static constexpr std::size_t kPerPart = 8;
+  struct Entry {
+    std::vector<std::pair<CutterOp, Box>> cuts;
+    BoxSolid solid;
+  };
+  const Decomposition& d_;
+  std::vector<std::vector<Entry>> seen_;
+};
 
 std::vector<char> carries_added(const JointPlan& plan, const std::vector<CutterSet>& cutters) {
   std::vector<char> has_add(plan.half_joints.size(), 0);
@@ -695,11 +792,34 @@ std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& s
     std::vector<BoxSolid> placed;
     placed.reserve(dd.cages.size());
     for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.at(c.part.value), c.pose));
+    std::vector<std::pair<Box, Box>> near;
+    std::vector<Box> b_close;
     for (const PlannedJoint& j : plan.designs[di].joints) {
+      // The pairs of boxes, one of each part, that come within delta of each other: a shift by
+      // delta can only make those meet, so the five directions are tried on them alone.
+      const BoxSolid& a = placed.at(j.cage_a.value);
+      const BoxSolid& b = placed.at(j.cage_b.value);
+      near.clear();
+      // Only boxes within delta of the other solid's bounds can be in such a pair.
+      const Box a_reach = grown(a.bounds(), delta);
+      const Box b_reach = grown(b.bounds(), delta);
+      b_close.clear();
+      for (const Box& y : b.boxes)
+        if (y.overlaps_interior(a_reach)) b_close.push_back(y);
+      for (const Box& x : a.boxes) {
+        if (!x.overlaps_interior(b_reach)) continue;
+        const Box reach = grown(x, delta);
+        for (const Box& y : b_close)
+          if (reach.overlaps_interior(y)) near.emplace_back(x, y);
+      }
       for (int dir = 0; dir < 6; ++dir) {
         const Direction w = Direction(dir);
         if (w == j.free_of_a) continue;
-        if (!interiors_meet(placed.at(j.cage_a.value), placed.at(j.cage_b.value), unit(w) * delta)) ++lost;
+        const Vec3i shift = unit(w) * delta;
+        const bool held = std::any_of(near.begin(), near.end(), [&](const std::pair<Box, Box>& xy) {
+          return xy.first.translated(shift).overlaps_interior(xy.second);
+        });
+        if (!held) ++lost;
       }
     }
   }
@@ -787,9 +907,10 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
   // the tenon is cut back; the plan's whole choice is the one that keeps more of the blockings
   // its joints rely on (channels on a tie).
   CutChoice cut;
+  SolidCache solid_cache(d);
   {
     const auto lost_with = [&](const CutChoice& c) {
-      return lost_blockings(plan, box_solids(d, part_cutters(plan, joints, swap, out.clearance, c)), out.clearance);
+      return lost_blockings(plan, solid_cache.solids(part_cutters(plan, joints, swap, out.clearance, c)), out.clearance);
     };
     std::size_t best = lost_with(cut);
     CutChoice clip = cut;
@@ -811,7 +932,7 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
   }
   const auto penalty = [&](const std::vector<char>& choice) {
     const std::vector<CutterSet> cutters = part_cutters(plan, joints, choice, out.clearance, cut);
-    const std::vector<BoxSolid> solids = box_solids(d, cutters);
+    const std::vector<BoxSolid> solids = solid_cache.solids(cutters);
     UndesirableReport r = report_of(plan, facts, carries_added(plan, cutters), nullptr, nullptr);
     if (options.check_collisions) find_collisions(plan, solids, r, nullptr);
     // A swap must not give away a blocking the plan relies on; one that gives one back counts.

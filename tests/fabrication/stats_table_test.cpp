@@ -58,6 +58,22 @@ TEST(StatsTable, CountsAndPaperFiguresSideBySide) {
   EXPECT_NE(md.find("| T-co-C (s) | 1.125 | 0.7 |"), std::string::npos) << md;
 }
 
+TEST(StatsTable, SaysHowMuchOfThePlanningTimeWentToJudgingPlansByTheirSolids) {
+  JointPlan plan = hand_plan();
+  // Without the figures (a strategy that does not test geometry) there is no such row.
+  EXPECT_EQ(stats_markdown(plan, timings(), "step_ladder_chair").find("judged by their solids"), std::string::npos);
+  plan.stats.figures = {{"geometry_tests", 16}, {"geometry_seconds", 0.5}};
+  const std::string md = stats_markdown(plan, timings(), "step_ladder_chair");
+  EXPECT_NE(md.find("| T-co-C (s) | 1.125 | 0.7 |\n| of which plans judged by their solids (s) (16 plans) | 0.500 | - |"),
+            std::string::npos)
+      << md;
+  // Not a paper experiment: no paper column.
+  plan = hand_plan("left", "right");
+  plan.stats.figures = {{"geometry_tests", 1}, {"geometry_seconds", 0.25}};
+  EXPECT_NE(stats_markdown(plan, timings(), "my_set").find("| of which plans judged by their solids (s) (1 plan) | 0.250 |\n"),
+            std::string::npos);
+}
+
 TEST(StatsTable, MissingStagesAndUnknownExperiments) {
   const std::vector<pipeline::StageTiming> none = {{"cages", "cage_fitters.yaml", 1.0}};
   const std::string md = stats_markdown(hand_plan("left", "right"), none, "my_set");

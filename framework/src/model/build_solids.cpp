@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -350,13 +351,29 @@ Box swept_past(Box b, Direction dir, const Box& all) {
   return b;
 }
 
-std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<JointCuts>& joints,
-                                    const std::vector<char>& swap, Length clearance, const CutChoice& choice) {
-  const bool clip_leaving = choice.clip_leaving;
-  choice.cross_seen = 0;
+// Two tenons side by side in one partner keep a wall this thick between them (pockets
+// included): without it one pocket opens into the other, and where the other part is missing
+// (another design) the first tenon slides out through it.
+Length wall_between_tenons(Length clearance) { return 2 * clearance + kUnitsPerMm; }
+
+// What the first passes of part_cutters make of one choice of swaps and of clip_leaving: the
+// material added to each half joint, cut back within each design, and the plain notches kept
+// as given. The later passes (cut-backs across designs, pockets, ways out) start from it, so
+// build_part_solids can weigh the cut-backs across designs one by one on a single one.
+struct ShapedMaterial {
+  std::vector<CutterSet> cutters;
+  std::vector<std::vector<AddedBox>> added;  // per half joint, own frame
+  std::vector<std::vector<HalfJointId>> halves_of;
+};
+
+ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts>& joints,
+                              const std::vector<char>& swap, Length clearance, bool clip_leaving) {
   const Decomposition& d = plan.decomposition;
-  std::vector<CutterSet> cutters(d.parts.size());
-  std::vector<std::vector<AddedBox>> added(plan.half_joints.size());  // per half joint, own frame
+  ShapedMaterial shaped;
+  std::vector<CutterSet>& cutters = shaped.cutters;
+  cutters.resize(d.parts.size());
+  std::vector<std::vector<AddedBox>>& added = shaped.added;
+  added.resize(plan.half_joints.size());
   const auto idx = [](JointPart p) { return p == JointPart::A ? 0 : 1; };
   // Where a half joint's added material may go, in its part's frame: into the box of every
   // partner it meets in any design at once (the same tenon enters one partner here and another
@@ -366,7 +383,8 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
   // Per part, its half joints: at a connection the partner receives the material added to any
   // of them that reaches into it (also a half joint this design does not use, whose tenon from
   // another design stands out of the same face).
-  std::vector<std::vector<HalfJointId>> halves_of(d.parts.size());
+  std::vector<std::vector<HalfJointId>>& halves_of = shaped.halves_of;
+  halves_of.resize(d.parts.size());
   for (const PlannedHalfJoint& h : plan.half_joints)
     if (h.part.value < halves_of.size()) halves_of[h.part.value].push_back(h.id);
   for (std::size_t k = 0; k < joints.size(); ++k) {
@@ -431,10 +449,7 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
         for (const Box& other : others) cut_out(added[h.value], other);
     }
   }
-  // Two tenons side by side in one partner keep a wall between their pockets: without it one
-  // pocket opens into the other, and where the other part is missing (another design) the
-  // first tenon slides out through it.
-  const Length gap = 2 * clearance + kUnitsPerMm;
+  const Length gap = wall_between_tenons(clearance);
   // Nor in the added material of another part: two tenons entering one partner at the same
   // place (of two parts, or from half joints of two designs) would run into each other. In
   // each design the added material of a half joint that design does not use gives way to that
@@ -555,6 +570,18 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       }
     }
   }
+  return shaped;
+}
+
+// The later passes of part_cutters on `shaped` (taken by value: they change it).
+std::vector<CutterSet> finish_cutters(const JointPlan& plan, ShapedMaterial shaped, Length clearance,
+                                      const CutChoice& choice) {
+  choice.cross_seen = 0;
+  const Decomposition& d = plan.decomposition;
+  std::vector<CutterSet>& cutters = shaped.cutters;
+  std::vector<std::vector<AddedBox>>& added = shaped.added;
+  const std::vector<std::vector<HalfJointId>>& halves_of = shaped.halves_of;
+  const Length gap = wall_between_tenons(clearance);
   // Across designs too: a partner is one board, so the pocket it gets for a tenon in one
   // design is there in every design, and must not open the mortise that holds another part's
   // tenon in another design. Per partner, in its frame, the tenons entering it anywhere keep
@@ -690,7 +717,13 @@ std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<Joi
       }
     }
   }
-  return cutters;
+  return std::move(shaped.cutters);
+}
+
+// Every part's cutters for one choice of swaps and cut-backs (see the header).
+std::vector<CutterSet> part_cutters(const JointPlan& plan, const std::vector<JointCuts>& joints,
+                                    const std::vector<char>& swap, Length clearance, const CutChoice& choice) {
+  return finish_cutters(plan, shape_material(plan, joints, swap, clearance, choice.clip_leaving), clearance, choice);
 }
 
 // The adds and removes of one part's cutters, without repeats and boxes inside others.
@@ -782,27 +815,36 @@ void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids,
 // part should be held by its partner along every direction but its free one; a move of a
 // little more than the play of a pocket that meets nothing is a blocking lost (a channel or a
 // cut-back tenon opened the way).
-std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& solids, Length clearance) {
+// Counting stops at `enough` (the caller only needs to know that there are that many).
+std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& solids, Length clearance,
+                           std::size_t enough = std::numeric_limits<std::size_t>::max()) {
   const Decomposition& d = plan.decomposition;
   const Length delta = 2 * clearance + 2;  // micrometres: the play of a pocket, and a little
   std::size_t lost = 0;
-  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size(); ++di) {
+  for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size() && lost < enough; ++di) {
     const DecomposedDesign& dd = d.designs[di];
-    // Each cage's solid placed once: this runs for every choice build_part_solids weighs.
+    // Each cage's solid placed once, with its bounds: this runs for every choice
+    // build_part_solids weighs.
     std::vector<BoxSolid> placed;
+    std::vector<Box> bounds;
     placed.reserve(dd.cages.size());
-    for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.at(c.part.value), c.pose));
+    bounds.reserve(dd.cages.size());
+    for (const DecomposedCage& c : dd.cages) {
+      placed.push_back(transformed(solids.at(c.part.value), c.pose));
+      bounds.push_back(placed.back().bounds());
+    }
     std::vector<std::pair<Box, Box>> near;
     std::vector<Box> b_close;
     for (const PlannedJoint& j : plan.designs[di].joints) {
+      if (lost >= enough) break;
       // The pairs of boxes, one of each part, that come within delta of each other: a shift by
       // delta can only make those meet, so the five directions are tried on them alone.
       const BoxSolid& a = placed.at(j.cage_a.value);
       const BoxSolid& b = placed.at(j.cage_b.value);
       near.clear();
       // Only boxes within delta of the other solid's bounds can be in such a pair.
-      const Box a_reach = grown(a.bounds(), delta);
-      const Box b_reach = grown(b.bounds(), delta);
+      const Box a_reach = grown(bounds.at(j.cage_a.value), delta);
+      const Box b_reach = grown(bounds.at(j.cage_b.value), delta);
       b_close.clear();
       for (const Box& y : b.boxes)
         if (y.overlaps_interior(a_reach)) b_close.push_back(y);
@@ -920,23 +962,44 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
       best = lost_clip;
       cut = clip;
     }
-    // Then each cross-design cut-back, kept only when it gives back a blocking.
-    lost_with(cut);
+    // Then each cross-design cut-back, kept only when it gives back a blocking. They change
+    // the later passes alone, so the earlier ones are made once for all of them.
+    const ShapedMaterial shaped = shape_material(plan, joints, swap, out.clearance, cut.clip_leaving);
+    const auto lost_with_cross = [&](const CutChoice& c) {
+      return lost_blockings(plan, solid_cache.solids(finish_cutters(plan, shaped, out.clearance, c)), out.clearance);
+    };
+    lost_with_cross(cut);
     const std::size_t n = std::min<std::size_t>(cut.cross_seen, 400);
     cut.cross.assign(n, 0);
     for (std::size_t i = 0; i < n && best > 0; ++i) {
       cut.cross[i] = 1;
-      const std::size_t l = lost_with(cut);
+      const std::size_t l = lost_with_cross(cut);
       if (l < best) best = l; else cut.cross[i] = 0;
     }
   }
-  const auto penalty = [&](const std::vector<char>& choice) {
+  // The penalty of a choice of swaps when it is below `bound`, else nothing. Its terms are
+  // never negative, so it is summed cheapest first and given up as soon as the part summed
+  // reaches the bound (floating-point sums only grow with their terms): most moves weighed
+  // are worse, and need neither solids nor blockings to tell.
+  const auto penalty_below = [&](const std::vector<char>& choice, double bound) -> std::optional<double> {
     const std::vector<CutterSet> cutters = part_cutters(plan, joints, choice, out.clearance, cut);
-    const std::vector<BoxSolid> solids = solid_cache.solids(cutters);
     UndesirableReport r = report_of(plan, facts, carries_added(plan, cutters), nullptr, nullptr);
+    if (r.penalty() >= bound) return std::nullopt;
+    const std::vector<BoxSolid> solids = solid_cache.solids(cutters);
     if (options.check_collisions) find_collisions(plan, solids, r, nullptr);
+    const double base = r.penalty();
+    if (base >= bound) return std::nullopt;
     // A swap must not give away a blocking the plan relies on; one that gives one back counts.
-    return r.penalty() + double(lost_blockings(plan, solids, out.clearance));
+    // The fewest lost blockings that reach the bound:
+    std::size_t enough = std::numeric_limits<std::size_t>::max();
+    if (std::isfinite(bound)) {
+      enough = static_cast<std::size_t>(std::max(0.0, std::ceil(bound - base)));
+      while (enough > 0 && base + double(enough - 1) >= bound) --enough;
+      while (base + double(enough) < bound) ++enough;
+    }
+    const std::size_t lost = lost_blockings(plan, solids, out.clearance, enough);
+    if (lost >= enough) return std::nullopt;
+    return base + double(lost);
   };
   if (options.swap_ground_tenons) {
     std::vector<std::vector<std::size_t>> moves;
@@ -955,7 +1018,7 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
     }
     for (std::size_t k = 0; k < joints.size(); ++k)
       if (joints[k].swapped) moves.push_back({k});
-    double best = penalty(swap);
+    double best = *penalty_below(swap, std::numeric_limits<double>::infinity());
     for (int round = 0; round < 3; ++round) {
       bool changed = false;
       for (const std::vector<std::size_t>& move : moves) {
@@ -967,9 +1030,8 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
           for (const std::size_t k : move) next[k] = 1;
           if (next == swap) continue;
         }
-        const double p = penalty(next);
-        if (p < best - 1e-9) {
-          best = p;
+        if (const std::optional<double> p = penalty_below(next, best - 1e-9)) {
+          best = *p;
           swap = std::move(next);
           changed = true;
         }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -71,6 +72,16 @@ std::vector<std::vector<std::size_t>> designs_of_subgraphs(const JointGraphModel
 
 namespace {
 
+using Word = std::uint64_t;
+
+// Conflict-directed backjumping (Prosser 1993) over the subgraph order. PlanChecker reads a
+// design only at its connections, so when may_complete (or the leaf check) rejects design k,
+// the only assignments to blame are those of the subgraphs that touch k: the conflict set of
+// that failure. When every solution of the subgraph at depth d has failed, the union of their
+// conflict sets (less d) is d's own; if a child's set does not hold d, the child's failure does
+// not depend on d's choice, and every other solution of d would fail the same way below, so the
+// search jumps straight back to the deepest depth in the set. Only subtrees with no valid plan
+// are skipped: the search finds the same first plan as plain backtracking, in fewer nodes.
 struct Search {
   const JointGraphModel& model;
   const PlanChecker& checker;
@@ -83,6 +94,37 @@ struct Search {
   std::chrono::steady_clock::time_point start;
   std::size_t nodes = 0;
   bool out_of_budget = false;
+  // Bit sets over depths, `words` words each: per design, the depths whose subgraph touches it
+  // (a failure of that design can be blamed on them only); per depth, the conflict set left by
+  // its search when it failed.
+  std::size_t words = 1;
+  std::vector<Word> blame{};
+  std::vector<Word> conflicts{};
+
+  void prepare_conflicts() {
+    words = std::max<std::size_t>(1, (order.size() + 63) / 64);
+    blame.assign(checker.design_count() * words, 0);
+    for (std::size_t depth = 0; depth < order.size(); ++depth)
+      for (const std::size_t di : touched[order[depth]]) blame[di * words + depth / 64] |= Word{1} << (depth % 64);
+    conflicts.assign((order.size() + 1) * words, 0);
+  }
+  Word* conflict(std::size_t depth) { return conflicts.data() + depth * words; }
+  // set |= the depths below `depth` that touch design `di`.
+  void blame_design(Word* set, std::size_t di, std::size_t depth) const {
+    const Word* b = blame.data() + di * words;
+    for (std::size_t w = 0; w < words; ++w) {
+      const std::size_t first = w * 64;
+      const Word below = depth >= first + 64 ? ~Word{0} : depth <= first ? 0 : (Word{1} << (depth - first)) - 1;
+      set[w] |= b[w] & below;
+    }
+  }
+  // set = every depth below `depth` (a failure nothing narrower explains).
+  void blame_all(Word* set, std::size_t depth) const {
+    for (std::size_t w = 0; w < words; ++w) {
+      const std::size_t first = w * 64;
+      set[w] = depth >= first + 64 ? ~Word{0} : depth <= first ? 0 : (Word{1} << (depth - first)) - 1;
+    }
+  }
 
   bool over_budget() {
     if (options.max_nodes && nodes >= options.max_nodes) return true;
@@ -104,23 +146,47 @@ struct Search {
     return true;
   }
 
-  bool feasible_after(std::size_t subgraph) const {
+  // The first judged design that `subgraph`'s assignment leaves impossible, or -1.
+  int failing_after(std::size_t subgraph) const {
     for (const std::size_t di : touched[subgraph])
-      if (!checker.may_complete(di, codes)) return false;
-    return true;
+      if (!checker.may_complete(di, codes)) return static_cast<int>(di);
+    return -1;
   }
 
-  bool valid() const {
-    if (options.designs.empty())
-      return checker.check(codes) == PlanVerdict::Valid && (!options.accept || options.accept(codes));
+  // Judges the complete plan; when it fails, `set` gets the failure's conflict set.
+  bool valid(Word* set) const {
+    const std::size_t depth = order.size();
+    if (options.designs.empty()) {
+      if (checker.check(codes) != PlanVerdict::Valid) {
+        for (std::size_t di = 0; di < checker.design_count(); ++di)
+          if (checker.check_design(di, codes).verdict != PlanVerdict::Valid) {
+            blame_design(set, di, depth);
+            return false;
+          }
+      }
+      // The acceptance test may look at every joint.
+      if (options.accept && !options.accept(codes)) {
+        blame_all(set, depth);
+        return false;
+      }
+      return true;
+    }
     for (const std::size_t di : options.designs)
-      if (checker.check_design(di, codes).verdict != PlanVerdict::Valid) return false;
+      if (checker.check_design(di, codes).verdict != PlanVerdict::Valid) {
+        blame_design(set, di, depth);
+        return false;
+      }
     return true;
   }
 
+  // True when a plan is found below `depth`; otherwise conflict(depth) holds the depths its
+  // failure depends on (meaningless when out of budget).
   bool dfs(std::size_t depth) {
-    if (depth == order.size()) return valid();
+    Word* mine = conflict(depth);
+    std::fill(mine, mine + words, Word{0});
+    if (depth == order.size()) return valid(mine);
     const JointSubgraph& sub = model.subgraphs[order[depth]];
+    const Word bit = Word{1} << (depth % 64);
     for (std::size_t s = 0; s < sub.solutions.size(); ++s) {
       if (over_budget()) {
         out_of_budget = true;
@@ -128,8 +194,22 @@ struct Search {
       }
       ++nodes;
       assign_solution(sub, s, codes);
-      if (feasible_after(order[depth]) && dfs(depth + 1)) return true;
+      const int failed = failing_after(order[depth]);
+      if (failed >= 0) {
+        blame_design(mine, static_cast<std::size_t>(failed), depth);
+        continue;
+      }
+      if (dfs(depth + 1)) return true;
       if (out_of_budget) return false;
+      Word* below = conflict(depth + 1);
+      if (!(below[depth / 64] & bit)) {
+        // The subtree failed whatever this depth holds: so would every other solution here.
+        std::copy(below, below + words, mine);
+        clear_solution(sub, codes);
+        return false;
+      }
+      below[depth / 64] &= ~bit;
+      for (std::size_t w = 0; w < words; ++w) mine[w] |= below[w];
     }
     clear_solution(sub, codes);
     return false;
@@ -161,6 +241,7 @@ PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const Plan
     else if (fixed != sub.half_joints.size())
       throw std::invalid_argument("exhaustive_plan_search: the initial plan fixes part of a subgraph");
   }
+  s.prepare_conflicts();
   PlanSearchResult r;
   const bool found = s.feasible() && s.dfs(0);
   r.nodes = s.nodes;

@@ -6,7 +6,12 @@
 ///
 /// Variables are the subgraphs; each takes one of its `solutions`. They are tried in an order
 /// that decides whole cages early (a cage's rows are final once all its connections are
-/// assigned), which is what makes the pruning bite.
+/// assigned), which is what makes the pruning bite. The search backjumps (conflict-directed
+/// backjumping): a design's verdict depends only on the subgraphs that touch it, so when a
+/// subgraph runs out of solutions it returns straight to the deepest subgraph that the designs
+/// which failed below it depend on. It skips only subtrees without a valid plan: the plans it
+/// meets (and shows to `accept`) and the first one it returns are those of plain backtracking
+/// in the same order.
 
 #include <cstddef>
 #include <functional>
@@ -67,7 +72,7 @@ std::vector<std::vector<std::size_t>> designs_of_subgraphs(const JointGraphModel
 /// Depth-first search over every combination of subgraph solutions, pruned by
 /// checker.may_complete on every design after each assignment (only the designs the assigned
 /// subgraph touches are re-checked, which decides the same), leaves judged by
-/// checker.check. `initial`, when given, fixes the subgraphs whose half joints it assigns (all
+/// checker.check, with backjumping (see the file comment). `nodes` counts assignments tried. `initial`, when given, fixes the subgraphs whose half joints it assigns (all
 /// of a subgraph's half joints, or none): the search is then over the rest.
 PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const PlanChecker& checker,
                                         const PlanSearchOptions& options,

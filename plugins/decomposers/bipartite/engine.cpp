@@ -287,7 +287,7 @@ class Runner {
         const Candidate c = list[k];
         list.erase(list.begin() + static_cast<std::ptrdiff_t>(k));
         if (failed(c.d1, c.p1, c.d2, c.p2)) continue;
-        if (!form(problem_, state_, c.d1, c.p1, c.d2, c.p2)) {
+        if (!form(problem_, state_, c.d1, c.p1, c.d2, c.p2, &memo_)) {
           state_.failed_pairs.push_back(pair_key(c.d1, c.p1, c.d2, c.p2));
           continue;
         }
@@ -311,7 +311,7 @@ class Runner {
         const std::size_t k = draw(candidates);
         const Candidate c = candidates[k];
         candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(k));
-        if (form(problem_, state_, c.d1, c.p1, c.d2, c.p2)) {
+        if (form(problem_, state_, c.d1, c.p1, c.d2, c.p2, &memo_)) {
           progress = true;
           break;
         }
@@ -666,7 +666,7 @@ class Runner {
     std::stable_sort(options.begin(), options.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& o : options) {
-      if (form(problem_, state_, d, p, o.second.first, o.second.second)) return true;
+      if (form(problem_, state_, d, p, o.second.first, o.second.second, &memo_)) return true;
     }
     return false;
   }
@@ -693,7 +693,7 @@ class Runner {
       const auto cb = into_design(c.d, b.first, centroid(piece(b.first, b.second).box));
       return ca[static_cast<std::size_t>(c.ax)] < cb[static_cast<std::size_t>(c.ax)];
     });
-    const RunState snapshot = state_;
+    snapshot_ = state_;
     const Terms before = terms(problem_, state_);
     // Q's class (a guided split cuts every member alike).
     const PartClass qclass = state_.classes[static_cast<std::size_t>(piece(c.d, c.q).cls)];
@@ -735,6 +735,7 @@ class Runner {
           state_.designs[static_cast<std::size_t>(c.d)].pieces[static_cast<std::size_t>(pp)].cls =
               static_cast<int>(state_.classes.size());
           state_.classes.push_back(std::move(own));
+          mark_changed(state_);
         }
       }
       // A guided split first brings Q (with its symmetry partners) to the members' summed
@@ -745,7 +746,7 @@ class Runner {
         Vec3i want = piece(c.d, c.q).box.size();
         if (want[c.ax] != total) {
           want[c.ax] = total;
-          const Edit e = resize_edit(problem_, state_, c.d, c.q, want);
+          const Edit& e = memo_.resize(problem_, state_, c.d, c.q, want);
           if (e.fail == FailKind::None) commit(state_, c.d, e);
         }
       }
@@ -820,7 +821,7 @@ class Runner {
         others.emplace_back(m.design, cut_into(m.design, m.piece, a2, cut));
       }
       if (!others_ok) {
-        state_ = snapshot;
+        restore(state_, snapshot_);
         continue;
       }
       std::vector<std::vector<int>> partner_pieces;
@@ -833,14 +834,14 @@ class Runner {
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         if (slot[k] < 0) continue;
         const auto& m = members[static_cast<std::size_t>(slot[k])];
-        if (form(problem_, state_, c.d, pieces[k], m.first, m.second)) ++matched;
+        if (form(problem_, state_, c.d, pieces[k], m.first, m.second, &memo_)) ++matched;
       }
       std::size_t others_matched = 0;
       std::size_t others_total = 0;
       for (const auto& [od, op] : others) {
         for (std::size_t k = 0; k < op.size(); ++k) {
           ++others_total;
-          if (form(problem_, state_, c.d, pieces[k], od, op[k])) ++others_matched;
+          if (form(problem_, state_, c.d, pieces[k], od, op[k], &memo_)) ++others_matched;
         }
       }
       bool partners_ok = true;
@@ -855,7 +856,7 @@ class Runner {
         keep = after.objective > before.objective + 1e-9 && after.parts <= before.parts;
       }
       if (keep && within_alpha()) return true;
-      state_ = snapshot;
+      restore(state_, snapshot_);
     }
     const auto& first = c.members.front();
     record(state_, c.d, c.q, FailKind::DifferentSubstructure, first.first, first.second, c.score);
@@ -901,6 +902,10 @@ class Runner {
   RunState& state_;
   Random& random_;
   int n_;
+  // The state before a split attempt; kept across attempts so that taking it reuses its buffers.
+  RunState snapshot_;
+  // The resizes worked out so far in the run.
+  ResizeMemo memo_;
   // Scratch reused across the run's many pool rebuilds.
   std::vector<double> sim_;
   std::vector<std::array<double, 3>> sorted_;
@@ -1067,7 +1072,7 @@ std::uint8_t Problem::flip(int design, int a, int b) const {
   return flips_[static_cast<std::size_t>(design)][static_cast<std::size_t>(a) * count + static_cast<std::size_t>(b)];
 }
 
-bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2) {
+bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2, ResizeMemo* memo) {
   const Params& params = problem.params();
   Piece& a = state.designs[static_cast<std::size_t>(d1)].pieces[static_cast<std::size_t>(p1)];
   Piece& b = state.designs[static_cast<std::size_t>(d2)].pieces[static_cast<std::size_t>(p2)];
@@ -1161,7 +1166,8 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
         for (int ax = 0; ax < 3; ++ax) ws[ax] = canon[m.perm[static_cast<std::size_t>(ax)]];
         const Piece& pc = state.designs[static_cast<std::size_t>(m.design)].pieces[static_cast<std::size_t>(m.piece)];
         if (pc.box.size() == ws) continue;
-        Edit e = resize_edit(problem, state, m.design, m.piece, ws);
+        Edit e = memo ? memo->resize(problem, state, m.design, m.piece, ws)
+                      : resize_edit(problem, state, m.design, m.piece, ws);
         if (e.fail != FailKind::None) {
           if (priority(e.fail) > priority(reason)) {
             reason = e.fail;
@@ -1195,12 +1201,21 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
     cb.members.clear();
     cb.designs = 0;
     cb.alive = false;
+    mark_changed(state);
     return true;
   }
   const FailKind kind = reason == FailKind::None ? FailKind::BreaksSemantics : reason;
   record(state, d1, p1, kind, d2, p2, least_worst, reason_design, reason_plane);
   record(state, d2, p2, kind, d1, p1, least_worst, reason_design, reason_plane);
   return false;
+}
+
+void mark_changed(RunState& state) { state.revision = ++state.revisions_given; }
+
+void restore(RunState& state, const RunState& snapshot) {
+  const std::uint64_t given = state.revisions_given;
+  state = snapshot;
+  state.revisions_given = given;
 }
 
 RunResult run(const Problem& problem, std::uint64_t base_seed, std::size_t run_index) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
 #include <string>
@@ -266,7 +267,22 @@ struct RunState {
   std::vector<std::vector<int>> split_order;
   /// Per design, the connectors proposed by post-processing.
   std::vector<std::vector<Proposal>> proposals;
+  /// Names the pieces and classes as they stand (all that an edit reads; the failure records and
+  /// the other bookkeeping aside): every change of them gives a revision never given before in
+  /// the run (mark_changed), and restoring a snapshot brings back the snapshot's (restore), so
+  /// that what was worked out for a revision holds whenever the state has it (ResizeMemo).
+  std::uint64_t revision = 0;
+  /// The last revision given in the run.
+  std::uint64_t revisions_given = 0;
 };
+
+/// Gives `state` a fresh revision: to be called on every change of its pieces or classes.
+void mark_changed(RunState& state);
+
+/// Sets `state` back to `snapshot`, a copy of it taken earlier in the same run, revision included
+/// (but not the count of revisions given, so that later changes still get fresh ones). Assigning
+/// into the existing state reuses its buffers.
+void restore(RunState& state, const RunState& snapshot);
 
 /// The read-only description of a co-decomposition problem, shared by all runs.
 class Problem {
@@ -433,6 +449,25 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
 /// changed sides and keeping the cheapest valid edit.
 Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
 
+/// resize_edit's outcomes for the states of one run, by revision (RunState::revision): the same
+/// resize asked again of a state with the same revision (another candidate pair wanting it, or
+/// a split undone and another tried) is answered without working it out again.
+class ResizeMemo {
+ public:
+  /// resize_edit(problem, state, design_index, piece, size), remembered.
+  const Edit& resize(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
+
+ private:
+  struct Key {
+    std::uint64_t revision;
+    int design;
+    int piece;
+    Vec3i size;
+    auto operator<=>(const Key&) const = default;
+  };
+  std::map<Key, Edit> edits_;
+};
+
 /// Applies an edit (boxes, references of moved pieces, moves, singleton class sizes, touches).
 void commit(RunState& state, int design_index, const Edit& edit);
 
@@ -440,7 +475,8 @@ void commit(RunState& state, int design_index, const Edit& edit);
 std::pair<int, int> split_piece(RunState& state, int d, int p, int axis, Length at);
 
 /// Forms the correspondence (d1, p1) - (d2, p2) as step 3 does (resizing with the least change,
-/// the classes of both together). Records failures. True on success.
-bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2);
+/// the classes of both together). Records failures. True on success. With `memo`, the resizes
+/// are looked up there first.
+bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2, ResizeMemo* memo = nullptr);
 
 }  // namespace rif::plugins::decomposers::engine

@@ -489,6 +489,14 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
   return best;
 }
 
+const Edit& ResizeMemo::resize(const Problem& problem, const RunState& state, int design_index, int piece,
+                               const Vec3i& size) {
+  const Key key{state.revision, design_index, piece, size};
+  auto it = edits_.find(key);
+  if (it == edits_.end()) it = edits_.emplace(key, resize_edit(problem, state, design_index, piece, size)).first;
+  return it->second;
+}
+
 void commit(RunState& state, int design_index, const Edit& edit) {
   DesignState& design = state.designs[static_cast<std::size_t>(design_index)];
   for (const auto& [p, box] : edit.boxes) {
@@ -507,6 +515,7 @@ void commit(RunState& state, int design_index, const Edit& edit) {
     }
   }
   design.refresh_touches();
+  mark_changed(state);
 }
 
 std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, Length at) {
@@ -596,6 +605,7 @@ std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, L
   state.failures[static_cast<std::size_t>(d)].resize(design.pieces.size());
   state.split_order[static_cast<std::size_t>(d)].push_back(p);
   design.refresh_touches();
+  mark_changed(state);
   return {lower, upper};
 }
 

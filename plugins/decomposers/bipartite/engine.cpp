@@ -123,7 +123,12 @@ PairAlignment align_by_seed(const std::vector<std::array<double, 3>>& ci, const 
 class Runner {
  public:
   Runner(const Problem& problem, RunState& state, Random& random)
-      : problem_(problem), params_(problem.params()), state_(state), random_(random), n_(problem.design_count()) {}
+      : problem_(problem),
+        params_(problem.params()),
+        state_(state),
+        random_(random),
+        n_(problem.design_count()),
+        alive_lists_(static_cast<std::size_t>(n_)) {}
 
   void run() {
     if (n_ < 2) return;
@@ -146,6 +151,22 @@ class Runner {
   const DesignState& design(int d) const { return state_.designs[static_cast<std::size_t>(d)]; }
   const Piece& piece(int d, int p) const { return design(d).pieces[static_cast<std::size_t>(p)]; }
   const PartClass& cls(int d, int p) const { return state_.classes[static_cast<std::size_t>(piece(d, p).cls)]; }
+
+  // The alive pieces of design d in index order, listed again only when the state has changed
+  // since (candidate searches ask for them in their inner loops).
+  const std::vector<int>& alive(int d) {
+    AliveList& list = alive_lists_[static_cast<std::size_t>(d)];
+    if (!list.listed || list.revision != design(d).revision) {
+      list.pieces.clear();
+      const std::vector<Piece>& pieces = design(d).pieces;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        if (pieces[p].alive) list.pieces.push_back(static_cast<int>(p));
+      }
+      list.listed = true;
+      list.revision = design(d).revision;
+    }
+    return list.pieces;
+  }
 
   bool failed(int d1, int p1, int d2, int p2) const {
     const std::uint64_t key = pair_key(d1, p1, d2, p2);
@@ -293,8 +314,8 @@ class Runner {
         }
         std::vector<std::array<double, 3>> ci;
         std::vector<std::array<double, 3>> cj;
-        for (int x : design(i).alive()) ci.push_back(centroid(piece(i, x).box));
-        for (int y : design(j).alive()) cj.push_back(centroid(piece(j, y).box));
+        for (int x : alive(i)) ci.push_back(centroid(piece(i, x).box));
+        for (int y : alive(j)) cj.push_back(centroid(piece(j, y).box));
         state_.alignments[static_cast<std::size_t>(i * n_ + j)] =
             align_by_seed(ci, cj, centroid(piece(i, c.p1).box), centroid(piece(j, c.p2).box), nullptr);
         return;
@@ -392,7 +413,7 @@ class Runner {
           chain.pop_back();
         }
       };
-      for (int p : de.alive()) {
+      for (int p : alive(e)) {
         if (piece(e, p).extra) continue;
         for (int k = 0; k < 3; ++k) {
           chain.assign(1, p);
@@ -401,7 +422,7 @@ class Runner {
       }
     }
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra || cls(d, q).members.size() != 1) continue;
         const Vec3i qs = qp.box.size();
@@ -456,7 +477,7 @@ class Runner {
     for (int d = 0; d < n_; ++d) {
       auto& count = pieces_of_origin[static_cast<std::size_t>(d)];
       count.assign(problem_.cages().designs[static_cast<std::size_t>(d)].cages.size(), 0);
-      for (int p : design(d).alive()) {
+      for (int p : alive(d)) {
         if (piece(d, p).origin >= 0) ++count[static_cast<std::size_t>(piece(d, p).origin)];
       }
     }
@@ -497,7 +518,7 @@ class Runner {
       bool single;
     };
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra) continue;
         // A cage already corresponded is cut together with its whole class (every member alike),
@@ -516,7 +537,7 @@ class Runner {
           for (int e = 0; e < n_; ++e) {
             if ((mask >> e) & 1u) continue;
             std::vector<Option> options;
-            for (int p : design(e).alive()) {
+            for (int p : alive(e)) {
               const Piece& pp = piece(e, p);
               if (pp.extra) continue;
               if (problem_.conflict(cls(e, p).designs, mask)) continue;
@@ -596,7 +617,7 @@ class Runner {
   // piece: the "large cage" split of section 4, told by the sizes alone.
   void remainder_candidates(std::vector<SplitCandidate>& out) {
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra || qp.origin < 0 || cls(d, q).members.size() != 1) continue;
         const Vec3i qs = qp.box.size();
@@ -605,7 +626,7 @@ class Runner {
           const int v = ax == 2 ? 1 : 2;
           for (int e = 0; e < n_; ++e) {
             if (e == d) continue;
-            for (int r : design(e).alive()) {
+            for (int r : alive(e)) {
               if (piece(e, r).extra) continue;
               const PartClass& rc = cls(e, r);
               if (problem_.conflict(rc.designs, std::uint64_t{1} << d)) continue;
@@ -653,7 +674,7 @@ class Runner {
     std::vector<std::pair<double, std::pair<int, int>>> options;
     for (int e = 0; e < n_; ++e) {
       if (e == d) continue;
-      for (int r : design(e).alive()) {
+      for (int r : alive(e)) {
         if (piece(e, r).extra) continue;
         if (problem_.conflict(cls(e, r).designs, std::uint64_t{1} << d)) continue;
         const auto y = sorted_size(piece(e, r).box.size());
@@ -703,7 +724,7 @@ class Runner {
     std::vector<std::pair<int, bool>> partners;
     if (c.guided() && piece(c.d, c.q).group >= 0) {
       const Piece& qp = piece(c.d, c.q);
-      for (int p : design(c.d).alive()) {
+      for (int p : alive(c.d)) {
         const Piece& pp = piece(c.d, p);
         if (p == c.q || pp.extra || pp.group != qp.group || pp.cls == qp.cls) continue;
         if (pp.box.size()[c.ax] != qp.box.size()[c.ax]) continue;
@@ -735,7 +756,8 @@ class Runner {
           state_.designs[static_cast<std::size_t>(c.d)].pieces[static_cast<std::size_t>(pp)].cls =
               static_cast<int>(state_.classes.size());
           state_.classes.push_back(std::move(own));
-          mark_changed(state_);
+          mark_members_changed(state_, pc);
+          mark_changed(state_, c.d);
         }
       }
       // A guided split first brings Q (with its symmetry partners) to the members' summed
@@ -906,6 +928,13 @@ class Runner {
   RunState snapshot_;
   // The resizes worked out so far in the run.
   ResizeMemo memo_;
+  // Per design, its alive pieces at a revision of it (see alive()).
+  struct AliveList {
+    bool listed = false;
+    std::uint64_t revision = 0;
+    std::vector<int> pieces;
+  };
+  std::vector<AliveList> alive_lists_;
   // Scratch reused across the run's many pool rebuilds.
   std::vector<double> sim_;
   std::vector<std::array<double, 3>> sorted_;
@@ -1201,7 +1230,7 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
     cb.members.clear();
     cb.designs = 0;
     cb.alive = false;
-    mark_changed(state);
+    mark_members_changed(state, ia);
     return true;
   }
   const FailKind kind = reason == FailKind::None ? FailKind::BreaksSemantics : reason;
@@ -1210,7 +1239,13 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
   return false;
 }
 
-void mark_changed(RunState& state) { state.revision = ++state.revisions_given; }
+void mark_changed(RunState& state, int design) {
+  state.designs[static_cast<std::size_t>(design)].revision = ++state.revisions_given;
+}
+
+void mark_members_changed(RunState& state, int cls) {
+  for (const Member& m : state.classes[static_cast<std::size_t>(cls)].members) mark_changed(state, m.design);
+}
 
 void restore(RunState& state, const RunState& snapshot) {
   const std::uint64_t given = state.revisions_given;

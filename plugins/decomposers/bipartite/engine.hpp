@@ -176,6 +176,12 @@ struct DesignState {
   std::vector<PlaneGroup> planes;
   /// Per piece, its current face contacts (empty for dead pieces).
   std::vector<std::vector<Touch>> touches;
+  /// Names everything an edit of the design reads as it stands: the members above, and how
+  /// many members the classes of its pieces have. Every change of them gives a revision never
+  /// given before in the run (mark_changed), and undoing changes brings back the revision before
+  /// them (restore), so that what was worked out for a revision holds whenever the design has
+  /// it (ResizeMemo).
+  std::uint64_t revision = 0;
 
   /// Recomputes `touches` from the boxes.
   void refresh_touches();
@@ -267,21 +273,20 @@ struct RunState {
   std::vector<std::vector<int>> split_order;
   /// Per design, the connectors proposed by post-processing.
   std::vector<std::vector<Proposal>> proposals;
-  /// Names the pieces and classes as they stand (all that an edit reads; the failure records and
-  /// the other bookkeeping aside): every change of them gives a revision never given before in
-  /// the run (mark_changed), and restoring a snapshot brings back the snapshot's (restore), so
-  /// that what was worked out for a revision holds whenever the state has it (ResizeMemo).
-  std::uint64_t revision = 0;
-  /// The last revision given in the run.
+  /// The last design revision given in the run (DesignState::revision).
   std::uint64_t revisions_given = 0;
 };
 
-/// Gives `state` a fresh revision: to be called on every change of its pieces or classes.
-void mark_changed(RunState& state);
+/// Gives design `design` of `state` a fresh revision: to be called on every change of what an
+/// edit of it reads (DesignState::revision).
+void mark_changed(RunState& state, int design);
 
-/// Sets `state` back to `snapshot`, a copy of it taken earlier in the same run, revision included
-/// (but not the count of revisions given, so that later changes still get fresh ones). Assigning
-/// into the existing state reuses its buffers.
+/// mark_changed for every design with a member in class `cls` (whose membership changes).
+void mark_members_changed(RunState& state, int cls);
+
+/// Sets `state` back to `snapshot`, a copy of it taken earlier in the same run (the design
+/// revisions with it), keeping the count of revisions given so that later changes still get
+/// fresh ones. Assigning into the existing state reuses its buffers.
 void restore(RunState& state, const RunState& snapshot);
 
 /// The read-only description of a co-decomposition problem, shared by all runs.
@@ -449,9 +454,10 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
 /// changed sides and keeping the cheapest valid edit.
 Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
 
-/// resize_edit's outcomes for the states of one run, by revision (RunState::revision): the same
-/// resize asked again of a state with the same revision (another candidate pair wanting it, or
-/// a split undone and another tried) is answered without working it out again.
+/// resize_edit's outcomes for the states of one run, by design revision (DesignState::revision):
+/// the same resize asked again of a design with the same revision (another candidate pair
+/// wanting it, a change made elsewhere in between, a split undone) is answered without working
+/// it out again.
 class ResizeMemo {
  public:
   /// resize_edit(problem, state, design_index, piece, size), remembered.

@@ -61,15 +61,19 @@ std::optional<Length> PlaneGroup::face_at(const Piece& piece, const Box* box) co
 
 bool PlaneGroup::coplanar(const std::vector<Piece>& all, const std::vector<Box>* boxes,
                           const std::vector<PieceFace>* ignored) const {
-  std::optional<Length> at;
+  const int ax = axis(normal);
+  const int side = sign(normal) > 0 ? 1 : 0;
+  bool seen = false;
+  Length at = 0;
   for (int p : pieces) {
     const std::size_t i = static_cast<std::size_t>(p);
+    if (!all[i].alive) continue;
     if (ignored && std::any_of(ignored->begin(), ignored->end(),
                                [&](const PieceFace& f) { return f.piece == p && f.normal == normal; }))
       continue;
-    const std::optional<Length> c = face_at(all[i], boxes ? &(*boxes)[i] : nullptr);
-    if (!c) continue;
-    if (at && *at != *c) return false;
+    const Length c = face(boxes ? (*boxes)[i] : all[i].box, ax, side);
+    if (seen && at != c) return false;
+    seen = true;
     at = c;
   }
   return true;
@@ -106,6 +110,9 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
   const bool given_apart = remade != nullptr;
   const std::vector<Piece>& pieces = design.pieces;
   const std::size_t n = pieces.size();
+  const Params& params = problem.params();
+  const Length max_move = problem.max_move(design_index);
+  const Length floor = problem.floor(design_index);
   // Per-thread scratch: an edit is proposed thousands of times per run, and the runs go on
   // in parallel, each call finishing before its thread takes other work.
   struct Event {
@@ -120,6 +127,8 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
     std::vector<std::uint8_t> axes;
     std::vector<int> touched;
     std::vector<Event> queue;
+    std::vector<FailKind> given_failures;
+    std::vector<int> alive;
   };
   thread_local Scratch scratch;
   std::vector<Box>& nb = scratch.nb;
@@ -149,9 +158,55 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
     }
   }
 
+  // The checks of piece i's new box on its own, not against the other pieces.
+  const auto own_failure = [&](std::size_t i) {
+    const Box& old = pieces[i].box;
+    const Box& now = nb[i];
+    if (!now.is_proper()) return FailKind::BreaksSemantics;
+    if (now.size() != old.size()) {
+      if (relative_change(now, pieces[i].ref) > params.alpha + 1e-12) return FailKind::ResizeTooLarge;
+    } else {
+      // The bound is on the cage's total translation, so that many small moves cannot add up
+      // to a large one.
+      const Vec3i total = pieces[i].moved + (now.min - old.min);
+      if (std::max({abs_length(total.x), abs_length(total.y), abs_length(total.z)}) > max_move)
+        return FailKind::BreaksSemantics;
+    }
+    if (params.keep_floor && old.min.z == floor && now.min.z != floor) return FailKind::BreaksSemantics;
+    return FailKind::None;
+  };
+  // Most edits asked for fail. Unless a given box is resized beyond alpha (ResizeTooLarge, which
+  // the checks below find first), every check before the alignments' fails an edit as
+  // BreaksSemantics, so the edit is refused at the first sign of such a failure, without
+  // propagating or checking the rest: a given box failing on its own, or a translation the
+  // checks below would refuse (a cage lifted off the floor or moved too far). With a given box
+  // beyond alpha everything is done in order.
+  std::vector<FailKind>& given_failures = scratch.given_failures;
+  given_failures.clear();
+  bool beyond_alpha = false;
+  for (int p : touched) {
+    given_failures.push_back(own_failure(static_cast<std::size_t>(p)));
+    beyond_alpha = beyond_alpha || given_failures.back() == FailKind::ResizeTooLarge;
+  }
+  if (!beyond_alpha) {
+    for (FailKind f : given_failures) {
+      if (f != FailKind::None) {
+        edit.fail = f;
+        return edit;
+      }
+    }
+  }
+  // Whether translating piece i by delta along ax makes the checks below refuse the edit (each
+  // axis is translated once, so the cage's total translation on it is final).
+  const auto refused_translation = [&](std::size_t i, int ax, Length delta) {
+    if (params.keep_floor && ax == 2 && pieces[i].box.min.z == floor) return true;
+    return abs_length(pieces[i].moved[ax] + delta) > max_move;
+  };
+
   // A piece asked to have its face (ax, side) moved by delta: translate it when it is free on
-  // that axis; otherwise check that the face already moves so. A contact that cannot be kept
-  // this way fails the edit; a flush face that cannot follow only loses its alignment.
+  // that axis; otherwise check that the face already moves so. False when the edit fails: a
+  // contact that cannot be kept (hard), or a translation refused (see above). A flush face that
+  // cannot follow only loses its alignment.
   const auto require = [&](int q, int ax, int side, Length delta, bool hard) {
     const std::size_t i = static_cast<std::size_t>(q);
     const std::uint8_t bit = static_cast<std::uint8_t>(1u << ax);
@@ -163,7 +218,7 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
       nb[i].max[ax] += delta;
       queue.push_back({q, ax, 0, delta});
       queue.push_back({q, ax, 1, delta});
-      return true;
+      return beyond_alpha || !refused_translation(i, ax, delta);
     }
     const Length moved = face(nb[i], ax, side) - face(pieces[i].box, ax, side);
     return moved == delta || !hard;
@@ -174,6 +229,7 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
     const Box& old = pieces[static_cast<std::size_t>(ev.piece)].box;
     const Length at = face(old, ev.ax, ev.side);
     for (const Touch& t : design.touches[static_cast<std::size_t>(ev.piece)]) {
+      bool kept = true;
       if (axis(t.normal) == ev.ax) {
         // The neighbour sits on the moving face when the contact normal points out of it.
         if ((sign(t.normal) > 0) != (ev.side == 1)) continue;
@@ -182,54 +238,39 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
         if (given_apart && state[static_cast<std::size_t>(ev.piece)] == 1 &&
             state[static_cast<std::size_t>(t.other)] == 1)
           continue;
-        if (!require(t.other, ev.ax, 1 - ev.side, ev.delta, true)) {
-          edit.fail = FailKind::BreaksSemantics;
-          return edit;
-        }
+        kept = require(t.other, ev.ax, 1 - ev.side, ev.delta, true);
       } else if (follow_flush) {
         const Box& qb = pieces[static_cast<std::size_t>(t.other)].box;
-        if (face(qb, ev.ax, ev.side) == at) require(t.other, ev.ax, ev.side, ev.delta, false);
+        if (face(qb, ev.ax, ev.side) == at) kept = require(t.other, ev.ax, ev.side, ev.delta, false);
+      }
+      if (!kept) {
+        edit.fail = FailKind::BreaksSemantics;
+        return edit;
       }
     }
   }
 
-  const Params& params = problem.params();
-  const Length max_move = problem.max_move(design_index);
-  const Length floor = problem.floor(design_index);
+  std::vector<int>& alive = scratch.alive;
+  alive.clear();
+  for (std::size_t q = 0; q < n; ++q) {
+    if (pieces[q].alive) alive.push_back(static_cast<int>(q));
+  }
   double cost = 0.0;
-  for (int p : touched) {
-    const std::size_t i = static_cast<std::size_t>(p);
+  for (std::size_t k = 0; k < touched.size(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(touched[k]);
     const Box& old = pieces[i].box;
     const Box& now = nb[i];
-    if (!now.is_proper()) {
-      edit.fail = FailKind::BreaksSemantics;
+    const FailKind own = k < given_failures.size() ? given_failures[k] : own_failure(i);
+    if (own != FailKind::None) {
+      edit.fail = own;
       return edit;
     }
-    const bool resized = now.size() != old.size();
-    if (resized) {
-      if (relative_change(now, pieces[i].ref) > params.alpha + 1e-12) {
-        edit.fail = FailKind::ResizeTooLarge;
-        return edit;
-      }
-    } else {
-      // The bound is on the cage's total translation, so that many small moves cannot add up
-      // to a large one.
+    if (now.size() == old.size()) {
       const Vec3i t = now.min - old.min;
-      const Vec3i total = pieces[i].moved + t;
-      const Length m = std::max({abs_length(total.x), abs_length(total.y), abs_length(total.z)});
-      if (m > max_move) {
-        edit.fail = FailKind::BreaksSemantics;
-        return edit;
-      }
       cost += static_cast<double>(abs_length(t.x) + abs_length(t.y) + abs_length(t.z));
     }
-    if (params.keep_floor && old.min.z == floor && now.min.z != floor) {
-      edit.fail = FailKind::BreaksSemantics;
-      return edit;
-    }
-    for (std::size_t q = 0; q < n; ++q) {
-      if (q == i || !pieces[q].alive) continue;
-      if (now.overlaps_interior(nb[q])) {
+    for (int q : alive) {
+      if (static_cast<std::size_t>(q) != i && now.overlaps_interior(nb[static_cast<std::size_t>(q)])) {
         edit.fail = FailKind::BreaksSemantics;
         return edit;
       }
@@ -394,21 +435,26 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
     worst = e.fail;
     worst_plane = e.broken_plane;
   };
-  // propose_edit, and while it would break an input alignment, again with the group's lagging
-  // cages stretched to the plane (see align_followers); the first failure is noted.
-  const auto attempt = [&](std::vector<std::pair<int, Box>> changes, bool follow,
-                           const std::vector<PieceFace>* remade) {
-    Edit e = propose_edit(problem, design, design_index, changes, follow, remade);
+  // One anchoring's given boxes, and the same with lagging cages stretched (both reused from
+  // one anchoring to the next).
+  std::vector<std::pair<int, Box>> changes;
+  std::vector<std::pair<int, Box>> stretched;
+  // propose_edit of `changes`, and while it would break an input alignment, again with the
+  // group's lagging cages stretched to the plane (see align_followers); the first failure is
+  // noted.
+  const auto attempt = [&](bool follow, const std::vector<PieceFace>* remade) {
+    stretched = changes;
+    Edit e = propose_edit(problem, design, design_index, stretched, follow, remade);
     if (e.fail != FailKind::None) note(e);
     for (int round = 0; round < kAlignRepairRounds && e.fail == FailKind::BreaksAlignment; ++round) {
-      if (!align_followers(state, design_index, e, changes)) break;
-      e = propose_edit(problem, design, design_index, changes, follow, remade);
+      if (!align_followers(state, design_index, e, stretched)) break;
+      e = propose_edit(problem, design, design_index, stretched, follow, remade);
     }
     return e;
   };
   for (int combo = 0; combo < combos; ++combo) {
     const std::array<int, 3> anchor = anchoring(combo, changed);
-    std::vector<std::pair<int, Box>> changes;
+    changes.clear();
     changes.emplace_back(piece, anchored(pc.box, size, anchor));
     for (const Partner& partner : partners) {
       // A mirror across an axis swaps which face of that axis is the anchored one.
@@ -426,7 +472,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
       changes.emplace_back(partner.piece, anchored(ob, size, mirrored));
     }
     for (int follow = 1; follow >= 0; --follow) {
-      Edit e = attempt(changes, follow == 1, nullptr);
+      Edit e = attempt(follow == 1, nullptr);
       if (e.fail == FailKind::None) {
         if (e.cost < best.cost) best = std::move(e);
         break;
@@ -443,7 +489,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
   if (shrinks && best.cost == std::numeric_limits<double>::infinity()) {
     for (int combo = 0; combo < combos; ++combo) {
       const Box nb = anchored(pc.box, size, anchoring(combo, changed));
-      std::vector<std::pair<int, Box>> changes;
+      changes.clear();
       changes.emplace_back(piece, nb);
       // The slid neighbours' faces that rested on the piece (see propose_edit).
       std::vector<PieceFace> remade;
@@ -473,7 +519,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
       }
       if (!any) continue;
       for (int follow = 1; follow >= 0; --follow) {
-        Edit e = attempt(changes, follow == 1, &remade);
+        Edit e = attempt(follow == 1, &remade);
         if (e.fail == FailKind::None) {
           if (e.cost < best.cost) best = std::move(e);
           break;
@@ -491,7 +537,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
 
 const Edit& ResizeMemo::resize(const Problem& problem, const RunState& state, int design_index, int piece,
                                const Vec3i& size) {
-  const Key key{state.revision, design_index, piece, size};
+  const Key key{state.designs[static_cast<std::size_t>(design_index)].revision, design_index, piece, size};
   auto it = edits_.find(key);
   if (it == edits_.end()) it = edits_.emplace(key, resize_edit(problem, state, design_index, piece, size)).first;
   return it->second;
@@ -515,7 +561,7 @@ void commit(RunState& state, int design_index, const Edit& edit) {
     }
   }
   design.refresh_touches();
-  mark_changed(state);
+  mark_changed(state, design_index);
 }
 
 std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, Length at) {
@@ -550,6 +596,7 @@ std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, L
     cls.designs = std::uint64_t{1} << d;
     state.classes.push_back(std::move(cls));
   }
+  mark_members_changed(state, parent.cls);
   PartClass& old_class = state.classes[static_cast<std::size_t>(parent.cls)];
   old_class.alive = false;
   old_class.members.clear();
@@ -605,7 +652,7 @@ std::pair<int, int> split_piece(RunState& state, int d, int p, int split_axis, L
   state.failures[static_cast<std::size_t>(d)].resize(design.pieces.size());
   state.split_order[static_cast<std::size_t>(d)].push_back(p);
   design.refresh_touches();
-  mark_changed(state);
+  mark_changed(state, d);
   return {lower, upper};
 }
 

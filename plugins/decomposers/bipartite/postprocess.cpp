@@ -491,7 +491,7 @@ void extra_parts(const Problem& problem, RunState& state) {
         state.classes.push_back(std::move(cls));
         state.failures[d].resize(ds.pieces.size());
         ds.refresh_touches();
-        mark_changed(state);
+        mark_changed(state, static_cast<int>(d));
       }
       state.proposals[d].push_back(pr);
     }

@@ -924,8 +924,13 @@ class Runner {
   RunState& state_;
   Random& random_;
   int n_;
-  // The state before a split attempt; kept across attempts so that taking it reuses its buffers.
-  RunState snapshot_;
+  // The state before a split attempt: one per thread (a run stays on its thread), kept across
+  // attempts and runs so that taking it reuses its buffers.
+  RunState& snapshot_ = thread_snapshot();
+  static RunState& thread_snapshot() {
+    thread_local RunState snapshot;
+    return snapshot;
+  }
   // The resizes worked out so far in the run.
   ResizeMemo memo_;
   // Per design, its alive pieces at a revision of it (see alive()).
@@ -948,8 +953,8 @@ class Runner {
 // ---------------------------------------------------------------------------------------------
 
 Random::Random(std::uint64_t base, std::uint64_t run) {
-  std::seed_seq seq{static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(base >> 32),
-                    static_cast<std::uint32_t>(run), static_cast<std::uint32_t>(run >> 32)};
+  SeedSequence seq({static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(base >> 32),
+                    static_cast<std::uint32_t>(run), static_cast<std::uint32_t>(run >> 32)});
   engine_.seed(seq);
 }
 

@@ -4,6 +4,7 @@
 /// contacts (resize with neighbours moved), steps 1 to 4 of the paper's iterative method, and
 /// the post-processing. bipartite.hpp is the public face; this header may change freely.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -360,11 +361,79 @@ struct RunResult {
   std::size_t run = 0;
 };
 
+/// Four seed words generating exactly what std::seed_seq built from them generates (the
+/// standard fixes the algorithm), with the indices kept by wrapping around instead of by the
+/// divisions of the usual implementation, which are most of the time of seeding std::mt19937_64.
+/// Usable wherever the standard engines take a seed sequence.
+class SeedSequence {
+ public:
+  /// What generate() writes.
+  using result_type = std::uint32_t;
+  /// From the words, in the order std::seed_seq would take them.
+  explicit SeedSequence(const std::array<std::uint32_t, 4>& words) : words_(words) {}
+  /// Fills [begin, end) as std::seed_seq::generate does.
+  template <class It>
+  void generate(It begin, It end) const {
+    const std::size_t n = static_cast<std::size_t>(end - begin);
+    if (n == 0) return;
+    std::fill(begin, end, result_type{0x8b8b8b8bu});
+    const std::size_t s = words_.size();
+    const std::size_t t = n >= 623 ? 11 : n >= 68 ? 7 : n >= 39 ? 5 : n >= 7 ? 3 : (n - 1) / 2;
+    const std::size_t p = (n - t) / 2;
+    const std::size_t q = p + t;
+    const std::size_t m = std::max(s + 1, n);
+    const auto mix = [](result_type x) { return static_cast<result_type>(x ^ (x >> 27)); };
+    // k mod n, (k + p) mod n, (k + q) mod n and (k - 1) mod n, stepped along with k.
+    std::size_t kn = 0;
+    std::size_t kp = p % n;
+    std::size_t kq = q % n;
+    std::size_t before = n - 1;
+    const auto step = [n](std::size_t& i) { i = i + 1 == n ? 0 : i + 1; };
+    for (std::size_t k = 0; k < m; ++k) {
+      const result_type r1 =
+          static_cast<result_type>(1664525u * mix(static_cast<result_type>(begin[kn] ^ begin[kp] ^ begin[before])));
+      const result_type add = k == 0 ? static_cast<result_type>(s)
+                                     : static_cast<result_type>(kn + (k <= s ? words_[k - 1] : 0u));
+      const result_type r2 = static_cast<result_type>(r1 + add);
+      begin[kp] = static_cast<result_type>(begin[kp] + r1);
+      begin[kq] = static_cast<result_type>(begin[kq] + r2);
+      begin[kn] = r2;
+      before = kn;
+      step(kn);
+      step(kp);
+      step(kq);
+    }
+    for (std::size_t k = m; k < m + n; ++k) {
+      const result_type r3 = static_cast<result_type>(
+          1566083941u * mix(static_cast<result_type>(begin[kn] + begin[kp] + begin[before])));
+      const result_type r4 = static_cast<result_type>(r3 - kn);
+      begin[kp] = static_cast<result_type>(begin[kp] ^ r3);
+      begin[kq] = static_cast<result_type>(begin[kq] ^ r4);
+      begin[kn] = r4;
+      before = kn;
+      step(kn);
+      step(kp);
+      step(kq);
+    }
+  }
+  /// The number of words.
+  std::size_t size() const { return words_.size(); }
+  /// Copies the words to `out`.
+  template <class Out>
+  void param(Out out) const {
+    std::copy(words_.begin(), words_.end(), out);
+  }
+
+ private:
+  std::array<std::uint32_t, 4> words_;
+};
+
 /// A deterministic random source: std::mt19937_64 plus draws whose algorithm is fixed here
 /// (the standard's distributions are not the same across libraries).
 class Random {
  public:
-  /// Seeded from two words (the stage's base seed and the run index) through std::seed_seq.
+  /// Seeded from two words (the stage's base seed and the run index) as through std::seed_seq
+  /// (by SeedSequence, which generates the same).
   Random(std::uint64_t base, std::uint64_t run);
   /// Uniform in [0, 1).
   double uniform();

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
@@ -80,8 +81,11 @@ Frames make_frames(const RunState& state) {
     for (int p : f.order[d]) {
       const Piece& pc = ds.pieces[static_cast<std::size_t>(p)];
       const Vec3i s = f.size[static_cast<std::size_t>(f.part_of_class[static_cast<std::size_t>(pc.cls)])];
+      const Vec3i want = pc.box.size();
       for (const Rotation& r : Rotation::all()) {
-        if (r.apply(Box{{0, 0, 0}, s}).size() == pc.box.size())
+        // The box [0, s] turned by r spans |r s| on each axis.
+        const Vec3i turned = r.apply(s);
+        if (std::abs(turned.x) == want.x && std::abs(turned.y) == want.y && std::abs(turned.z) == want.z)
           f.candidates[d][static_cast<std::size_t>(p)].push_back(r);
       }
     }

@@ -402,7 +402,7 @@ class Runner {
         const Vec3i ls = piece(e, last).box.size();
         const int k1 = k == 0 ? 1 : 0;
         const int k2 = k == 2 ? 1 : 2;
-        for (const Touch& t : de.touches[static_cast<std::size_t>(last)]) {
+        for (const Touch& t : de.touches(last)) {
           if (t.normal != make_direction(k, 1)) continue;
           const Piece& next = piece(e, t.other);
           if (next.extra) continue;

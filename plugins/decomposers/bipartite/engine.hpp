@@ -11,6 +11,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -175,8 +176,11 @@ struct DesignState {
   std::vector<std::pair<int, int>> required;
   /// Faces that should stay co-planar.
   std::vector<PlaneGroup> planes;
-  /// Per piece, its current face contacts (empty for dead pieces).
-  std::vector<std::vector<Touch>> touches;
+  /// The current face contacts of every piece, piece after piece (see touches()): one flat list,
+  /// so that copying a design (a snapshot per split attempt) allocates once for all of them.
+  std::vector<Touch> touch_list;
+  /// Piece p's contacts are touch_list[touch_start[p] .. touch_start[p + 1]).
+  std::vector<std::size_t> touch_start;
   /// Names everything an edit of the design reads as it stands: the members above, and how
   /// many members the classes of its pieces have. Every change of them gives a revision never
   /// given before in the run (mark_changed), and undoing changes brings back the revision before
@@ -184,7 +188,12 @@ struct DesignState {
   /// it (ResizeMemo).
   std::uint64_t revision = 0;
 
-  /// Recomputes `touches` from the boxes.
+  /// Piece p's current face contacts (none for a dead piece), in the order of the other pieces.
+  std::span<const Touch> touches(int p) const {
+    const std::size_t i = static_cast<std::size_t>(p);
+    return {touch_list.data() + touch_start[i], touch_list.data() + touch_start[i + 1]};
+  }
+  /// Recomputes the contacts from the boxes.
   void refresh_touches();
   /// The alive pieces, in index order.
   std::vector<int> alive() const;

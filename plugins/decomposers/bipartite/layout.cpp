@@ -80,19 +80,36 @@ bool PlaneGroup::coplanar(const std::vector<Piece>& all, const std::vector<Box>*
 }
 
 void DesignState::refresh_touches() {
-  // Cleared rather than reassigned: the inner vectors keep their capacity across the many
-  // refreshes of a run.
-  touches.resize(pieces.size());
-  for (auto& t : touches) t.clear();
+  // The contacts as the pair loop finds them (each pair once), then laid out piece by piece,
+  // each piece's in the order found, which is the order of the other pieces' indices. The
+  // scratch list keeps its capacity across the many refreshes of a run.
+  struct Found {
+    std::size_t a;
+    std::size_t b;
+    Direction normal;
+  };
+  thread_local std::vector<Found> found;
+  found.clear();
+  touch_start.assign(pieces.size() + 1, 0);
   for (std::size_t a = 0; a < pieces.size(); ++a) {
     if (!pieces[a].alive) continue;
     for (std::size_t b = a + 1; b < pieces.size(); ++b) {
       if (!pieces[b].alive) continue;
       const auto c = face_contact(pieces[a].box, pieces[b].box);
       if (!c) continue;
-      touches[a].push_back(Touch{static_cast<int>(b), c->normal});
-      touches[b].push_back(Touch{static_cast<int>(a), opposite(c->normal)});
+      found.push_back(Found{a, b, c->normal});
+      ++touch_start[a + 1];
+      ++touch_start[b + 1];
     }
+  }
+  for (std::size_t p = 0; p < pieces.size(); ++p) touch_start[p + 1] += touch_start[p];
+  touch_list.resize(touch_start.back());
+  // Where the next contact of each piece goes (touch_start[p + 1] once it has all of them).
+  thread_local std::vector<std::size_t> next;
+  next.assign(touch_start.begin(), touch_start.end() - 1);
+  for (const Found& f : found) {
+    touch_list[next[f.a]++] = Touch{static_cast<int>(f.b), f.normal};
+    touch_list[next[f.b]++] = Touch{static_cast<int>(f.a), opposite(f.normal)};
   }
 }
 
@@ -228,7 +245,7 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
     const Event ev = queue[head];
     const Box& old = pieces[static_cast<std::size_t>(ev.piece)].box;
     const Length at = face(old, ev.ax, ev.side);
-    for (const Touch& t : design.touches[static_cast<std::size_t>(ev.piece)]) {
+    for (const Touch& t : design.touches(ev.piece)) {
       bool kept = true;
       if (axis(t.normal) == ev.ax) {
         // The neighbour sits on the moving face when the contact normal points out of it.
@@ -494,7 +511,7 @@ Edit resize_edit(const Problem& problem, const RunState& state, int design_index
       // The slid neighbours' faces that rested on the piece (see propose_edit).
       std::vector<PieceFace> remade;
       bool any = false;
-      for (const Touch& t : design.touches[static_cast<std::size_t>(piece)]) {
+      for (const Touch& t : design.touches(piece)) {
         const int b = axis(t.normal);
         if (std::find(changed.begin(), changed.end(), b) != changed.end()) continue;
         const Box& ob = design.pieces[static_cast<std::size_t>(t.other)].box;

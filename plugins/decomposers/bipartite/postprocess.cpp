@@ -114,7 +114,7 @@ void connections_of(const RunState& state, std::size_t d, int p, const Transform
   const DesignState& ds = state.designs[d];
   const Transform to_local = pose.inverse();
   const Box& box = ds.pieces[static_cast<std::size_t>(p)].box;
-  for (const Touch& t : ds.touches[static_cast<std::size_t>(p)]) {
+  for (const Touch& t : ds.touches(p)) {
     const auto c = face_contact(box, ds.pieces[static_cast<std::size_t>(t.other)].box);
     if (!c) continue;
     out.push_back(Conn{static_cast<int>(d), p, t.other, to_local.apply(c->normal), to_local.apply(c->rectangle)});
@@ -343,7 +343,7 @@ void merge_joints(const Problem& problem, RunState& state) {
             const auto add_around = [&]() {
               for (const auto& [p, box] : e.boxes) {
                 add_piece(p);
-                for (const Touch& t : state.designs[d].touches[static_cast<std::size_t>(p)]) add_piece(t.other);
+                for (const Touch& t : state.designs[d].touches(p)) add_piece(t.other);
               }
             };
             // Tried in place and undone by the inverse edit (moves only, so references and

@@ -852,23 +852,35 @@ class Runner {
         if (reversed) std::reverse(pcut.begin(), pcut.end());
         partner_pieces.push_back(cut_into(c.d, pp, c.ax, pcut));
       }
+      // Without partial splits a whole split is kept only when every piece is matched, so the
+      // first piece left unmatched decides it: the rest are not tried (the attempt is undone
+      // anyway, and they change nothing else).
+      const bool all_or_nothing = !c.partial && !params_.partial_splits;
+      bool missed = false;
+      const auto decided = [&] { return all_or_nothing && missed; };
       std::size_t matched = 0;
-      for (std::size_t k = 0; k < pieces.size(); ++k) {
+      for (std::size_t k = 0; k < pieces.size() && !decided(); ++k) {
         if (slot[k] < 0) continue;
         const auto& m = members[static_cast<std::size_t>(slot[k])];
-        if (form(problem_, state_, c.d, pieces[k], m.first, m.second, &memo_)) ++matched;
+        if (form(problem_, state_, c.d, pieces[k], m.first, m.second, &memo_))
+          ++matched;
+        else
+          missed = true;
       }
       std::size_t others_matched = 0;
       std::size_t others_total = 0;
       for (const auto& [od, op] : others) {
-        for (std::size_t k = 0; k < op.size(); ++k) {
+        for (std::size_t k = 0; k < op.size() && !decided(); ++k) {
           ++others_total;
-          if (form(problem_, state_, c.d, pieces[k], od, op[k], &memo_)) ++others_matched;
+          if (form(problem_, state_, c.d, pieces[k], od, op[k], &memo_))
+            ++others_matched;
+          else
+            missed = true;
         }
       }
       bool partners_ok = true;
       for (const auto& mp : partner_pieces) {
-        for (int x : mp) partners_ok = partners_ok && match_best(c.d, x);
+        for (int x : mp) partners_ok = partners_ok && !decided() && match_best(c.d, x);
       }
       const bool full =
           !c.partial && matched == members.size() && others_matched == others_total && partners_ok;

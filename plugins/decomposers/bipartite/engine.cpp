@@ -193,7 +193,10 @@ class Runner {
     for (int d = 0; d < n_; ++d)
       offset_[static_cast<std::size_t>(d) + 1] = offset_[static_cast<std::size_t>(d)] + design(d).pieces.size();
     const std::size_t total = offset_.back();
-    sim_.assign(total * total, 0.0);
+    // Only sized, not cleared: every entry read below is written first (pairs of alive pieces
+    // of different designs), and clearing the whole table was most of a rebuild's time with
+    // many designs.
+    sim_.resize(total * total);
     sorted_.resize(total);
     const auto g = [&](int d, int p) { return offset_[static_cast<std::size_t>(d)] + static_cast<std::size_t>(p); };
     alive_.resize(static_cast<std::size_t>(n_));

@@ -123,7 +123,12 @@ PairAlignment align_by_seed(const std::vector<std::array<double, 3>>& ci, const 
 class Runner {
  public:
   Runner(const Problem& problem, RunState& state, Random& random)
-      : problem_(problem), params_(problem.params()), state_(state), random_(random), n_(problem.design_count()) {}
+      : problem_(problem),
+        params_(problem.params()),
+        state_(state),
+        random_(random),
+        n_(problem.design_count()),
+        alive_lists_(static_cast<std::size_t>(n_)) {}
 
   void run() {
     if (n_ < 2) return;
@@ -146,6 +151,22 @@ class Runner {
   const DesignState& design(int d) const { return state_.designs[static_cast<std::size_t>(d)]; }
   const Piece& piece(int d, int p) const { return design(d).pieces[static_cast<std::size_t>(p)]; }
   const PartClass& cls(int d, int p) const { return state_.classes[static_cast<std::size_t>(piece(d, p).cls)]; }
+
+  // The alive pieces of design d in index order, listed again only when the state has changed
+  // since (candidate searches ask for them in their inner loops).
+  const std::vector<int>& alive(int d) {
+    AliveList& list = alive_lists_[static_cast<std::size_t>(d)];
+    if (!list.listed || list.revision != design(d).revision) {
+      list.pieces.clear();
+      const std::vector<Piece>& pieces = design(d).pieces;
+      for (std::size_t p = 0; p < pieces.size(); ++p) {
+        if (pieces[p].alive) list.pieces.push_back(static_cast<int>(p));
+      }
+      list.listed = true;
+      list.revision = design(d).revision;
+    }
+    return list.pieces;
+  }
 
   bool failed(int d1, int p1, int d2, int p2) const {
     const std::uint64_t key = pair_key(d1, p1, d2, p2);
@@ -172,7 +193,10 @@ class Runner {
     for (int d = 0; d < n_; ++d)
       offset_[static_cast<std::size_t>(d) + 1] = offset_[static_cast<std::size_t>(d)] + design(d).pieces.size();
     const std::size_t total = offset_.back();
-    sim_.assign(total * total, 0.0);
+    // Only sized, not cleared: every entry read below is written first (pairs of alive pieces
+    // of different designs), and clearing the whole table was most of a rebuild's time with
+    // many designs.
+    sim_.resize(total * total);
     sorted_.resize(total);
     const auto g = [&](int d, int p) { return offset_[static_cast<std::size_t>(d)] + static_cast<std::size_t>(p); };
     alive_.resize(static_cast<std::size_t>(n_));
@@ -287,14 +311,14 @@ class Runner {
         const Candidate c = list[k];
         list.erase(list.begin() + static_cast<std::ptrdiff_t>(k));
         if (failed(c.d1, c.p1, c.d2, c.p2)) continue;
-        if (!form(problem_, state_, c.d1, c.p1, c.d2, c.p2)) {
+        if (!form(problem_, state_, c.d1, c.p1, c.d2, c.p2, &memo_)) {
           state_.failed_pairs.push_back(pair_key(c.d1, c.p1, c.d2, c.p2));
           continue;
         }
         std::vector<std::array<double, 3>> ci;
         std::vector<std::array<double, 3>> cj;
-        for (int x : design(i).alive()) ci.push_back(centroid(piece(i, x).box));
-        for (int y : design(j).alive()) cj.push_back(centroid(piece(j, y).box));
+        for (int x : alive(i)) ci.push_back(centroid(piece(i, x).box));
+        for (int y : alive(j)) cj.push_back(centroid(piece(j, y).box));
         state_.alignments[static_cast<std::size_t>(i * n_ + j)] =
             align_by_seed(ci, cj, centroid(piece(i, c.p1).box), centroid(piece(j, c.p2).box), nullptr);
         return;
@@ -311,7 +335,7 @@ class Runner {
         const std::size_t k = draw(candidates);
         const Candidate c = candidates[k];
         candidates.erase(candidates.begin() + static_cast<std::ptrdiff_t>(k));
-        if (form(problem_, state_, c.d1, c.p1, c.d2, c.p2)) {
+        if (form(problem_, state_, c.d1, c.p1, c.d2, c.p2, &memo_)) {
           progress = true;
           break;
         }
@@ -381,7 +405,7 @@ class Runner {
         const Vec3i ls = piece(e, last).box.size();
         const int k1 = k == 0 ? 1 : 0;
         const int k2 = k == 2 ? 1 : 2;
-        for (const Touch& t : de.touches[static_cast<std::size_t>(last)]) {
+        for (const Touch& t : de.touches(last)) {
           if (t.normal != make_direction(k, 1)) continue;
           const Piece& next = piece(e, t.other);
           if (next.extra) continue;
@@ -392,7 +416,7 @@ class Runner {
           chain.pop_back();
         }
       };
-      for (int p : de.alive()) {
+      for (int p : alive(e)) {
         if (piece(e, p).extra) continue;
         for (int k = 0; k < 3; ++k) {
           chain.assign(1, p);
@@ -401,7 +425,7 @@ class Runner {
       }
     }
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra || cls(d, q).members.size() != 1) continue;
         const Vec3i qs = qp.box.size();
@@ -456,7 +480,7 @@ class Runner {
     for (int d = 0; d < n_; ++d) {
       auto& count = pieces_of_origin[static_cast<std::size_t>(d)];
       count.assign(problem_.cages().designs[static_cast<std::size_t>(d)].cages.size(), 0);
-      for (int p : design(d).alive()) {
+      for (int p : alive(d)) {
         if (piece(d, p).origin >= 0) ++count[static_cast<std::size_t>(piece(d, p).origin)];
       }
     }
@@ -497,7 +521,7 @@ class Runner {
       bool single;
     };
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra) continue;
         // A cage already corresponded is cut together with its whole class (every member alike),
@@ -516,7 +540,7 @@ class Runner {
           for (int e = 0; e < n_; ++e) {
             if ((mask >> e) & 1u) continue;
             std::vector<Option> options;
-            for (int p : design(e).alive()) {
+            for (int p : alive(e)) {
               const Piece& pp = piece(e, p);
               if (pp.extra) continue;
               if (problem_.conflict(cls(e, p).designs, mask)) continue;
@@ -596,7 +620,7 @@ class Runner {
   // piece: the "large cage" split of section 4, told by the sizes alone.
   void remainder_candidates(std::vector<SplitCandidate>& out) {
     for (int d = 0; d < n_; ++d) {
-      for (int q : design(d).alive()) {
+      for (int q : alive(d)) {
         const Piece& qp = piece(d, q);
         if (qp.extra || qp.origin < 0 || cls(d, q).members.size() != 1) continue;
         const Vec3i qs = qp.box.size();
@@ -605,7 +629,7 @@ class Runner {
           const int v = ax == 2 ? 1 : 2;
           for (int e = 0; e < n_; ++e) {
             if (e == d) continue;
-            for (int r : design(e).alive()) {
+            for (int r : alive(e)) {
               if (piece(e, r).extra) continue;
               const PartClass& rc = cls(e, r);
               if (problem_.conflict(rc.designs, std::uint64_t{1} << d)) continue;
@@ -653,7 +677,7 @@ class Runner {
     std::vector<std::pair<double, std::pair<int, int>>> options;
     for (int e = 0; e < n_; ++e) {
       if (e == d) continue;
-      for (int r : design(e).alive()) {
+      for (int r : alive(e)) {
         if (piece(e, r).extra) continue;
         if (problem_.conflict(cls(e, r).designs, std::uint64_t{1} << d)) continue;
         const auto y = sorted_size(piece(e, r).box.size());
@@ -666,7 +690,7 @@ class Runner {
     std::stable_sort(options.begin(), options.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& o : options) {
-      if (form(problem_, state_, d, p, o.second.first, o.second.second)) return true;
+      if (form(problem_, state_, d, p, o.second.first, o.second.second, &memo_)) return true;
     }
     return false;
   }
@@ -693,7 +717,7 @@ class Runner {
       const auto cb = into_design(c.d, b.first, centroid(piece(b.first, b.second).box));
       return ca[static_cast<std::size_t>(c.ax)] < cb[static_cast<std::size_t>(c.ax)];
     });
-    const RunState snapshot = state_;
+    snapshot_ = state_;
     const Terms before = terms(problem_, state_);
     // Q's class (a guided split cuts every member alike).
     const PartClass qclass = state_.classes[static_cast<std::size_t>(piece(c.d, c.q).cls)];
@@ -703,7 +727,7 @@ class Runner {
     std::vector<std::pair<int, bool>> partners;
     if (c.guided() && piece(c.d, c.q).group >= 0) {
       const Piece& qp = piece(c.d, c.q);
-      for (int p : design(c.d).alive()) {
+      for (int p : alive(c.d)) {
         const Piece& pp = piece(c.d, p);
         if (p == c.q || pp.extra || pp.group != qp.group || pp.cls == qp.cls) continue;
         if (pp.box.size()[c.ax] != qp.box.size()[c.ax]) continue;
@@ -735,6 +759,8 @@ class Runner {
           state_.designs[static_cast<std::size_t>(c.d)].pieces[static_cast<std::size_t>(pp)].cls =
               static_cast<int>(state_.classes.size());
           state_.classes.push_back(std::move(own));
+          mark_members_changed(state_, pc);
+          mark_changed(state_, c.d);
         }
       }
       // A guided split first brings Q (with its symmetry partners) to the members' summed
@@ -745,7 +771,7 @@ class Runner {
         Vec3i want = piece(c.d, c.q).box.size();
         if (want[c.ax] != total) {
           want[c.ax] = total;
-          const Edit e = resize_edit(problem_, state_, c.d, c.q, want);
+          const Edit& e = memo_.resize(problem_, state_, c.d, c.q, want);
           if (e.fail == FailKind::None) commit(state_, c.d, e);
         }
       }
@@ -820,7 +846,7 @@ class Runner {
         others.emplace_back(m.design, cut_into(m.design, m.piece, a2, cut));
       }
       if (!others_ok) {
-        state_ = snapshot;
+        restore(state_, snapshot_);
         continue;
       }
       std::vector<std::vector<int>> partner_pieces;
@@ -829,23 +855,35 @@ class Runner {
         if (reversed) std::reverse(pcut.begin(), pcut.end());
         partner_pieces.push_back(cut_into(c.d, pp, c.ax, pcut));
       }
+      // Without partial splits a whole split is kept only when every piece is matched, so the
+      // first piece left unmatched decides it: the rest are not tried (the attempt is undone
+      // anyway, and they change nothing else).
+      const bool all_or_nothing = !c.partial && !params_.partial_splits;
+      bool missed = false;
+      const auto decided = [&] { return all_or_nothing && missed; };
       std::size_t matched = 0;
-      for (std::size_t k = 0; k < pieces.size(); ++k) {
+      for (std::size_t k = 0; k < pieces.size() && !decided(); ++k) {
         if (slot[k] < 0) continue;
         const auto& m = members[static_cast<std::size_t>(slot[k])];
-        if (form(problem_, state_, c.d, pieces[k], m.first, m.second)) ++matched;
+        if (form(problem_, state_, c.d, pieces[k], m.first, m.second, &memo_))
+          ++matched;
+        else
+          missed = true;
       }
       std::size_t others_matched = 0;
       std::size_t others_total = 0;
       for (const auto& [od, op] : others) {
-        for (std::size_t k = 0; k < op.size(); ++k) {
+        for (std::size_t k = 0; k < op.size() && !decided(); ++k) {
           ++others_total;
-          if (form(problem_, state_, c.d, pieces[k], od, op[k])) ++others_matched;
+          if (form(problem_, state_, c.d, pieces[k], od, op[k], &memo_))
+            ++others_matched;
+          else
+            missed = true;
         }
       }
       bool partners_ok = true;
       for (const auto& mp : partner_pieces) {
-        for (int x : mp) partners_ok = partners_ok && match_best(c.d, x);
+        for (int x : mp) partners_ok = partners_ok && !decided() && match_best(c.d, x);
       }
       const bool full =
           !c.partial && matched == members.size() && others_matched == others_total && partners_ok;
@@ -855,7 +893,7 @@ class Runner {
         keep = after.objective > before.objective + 1e-9 && after.parts <= before.parts;
       }
       if (keep && within_alpha()) return true;
-      state_ = snapshot;
+      restore(state_, snapshot_);
     }
     const auto& first = c.members.front();
     record(state_, c.d, c.q, FailKind::DifferentSubstructure, first.first, first.second, c.score);
@@ -901,6 +939,22 @@ class Runner {
   RunState& state_;
   Random& random_;
   int n_;
+  // The state before a split attempt: one per thread (a run stays on its thread), kept across
+  // attempts and runs so that taking it reuses its buffers.
+  RunState& snapshot_ = thread_snapshot();
+  static RunState& thread_snapshot() {
+    thread_local RunState snapshot;
+    return snapshot;
+  }
+  // The resizes worked out so far in the run.
+  ResizeMemo memo_;
+  // Per design, its alive pieces at a revision of it (see alive()).
+  struct AliveList {
+    bool listed = false;
+    std::uint64_t revision = 0;
+    std::vector<int> pieces;
+  };
+  std::vector<AliveList> alive_lists_;
   // Scratch reused across the run's many pool rebuilds.
   std::vector<double> sim_;
   std::vector<std::array<double, 3>> sorted_;
@@ -914,8 +968,8 @@ class Runner {
 // ---------------------------------------------------------------------------------------------
 
 Random::Random(std::uint64_t base, std::uint64_t run) {
-  std::seed_seq seq{static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(base >> 32),
-                    static_cast<std::uint32_t>(run), static_cast<std::uint32_t>(run >> 32)};
+  SeedSequence seq({static_cast<std::uint32_t>(base), static_cast<std::uint32_t>(base >> 32),
+                    static_cast<std::uint32_t>(run), static_cast<std::uint32_t>(run >> 32)});
   engine_.seed(seq);
 }
 
@@ -1067,7 +1121,7 @@ std::uint8_t Problem::flip(int design, int a, int b) const {
   return flips_[static_cast<std::size_t>(design)][static_cast<std::size_t>(a) * count + static_cast<std::size_t>(b)];
 }
 
-bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2) {
+bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2, ResizeMemo* memo) {
   const Params& params = problem.params();
   Piece& a = state.designs[static_cast<std::size_t>(d1)].pieces[static_cast<std::size_t>(p1)];
   Piece& b = state.designs[static_cast<std::size_t>(d2)].pieces[static_cast<std::size_t>(p2)];
@@ -1161,7 +1215,8 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
         for (int ax = 0; ax < 3; ++ax) ws[ax] = canon[m.perm[static_cast<std::size_t>(ax)]];
         const Piece& pc = state.designs[static_cast<std::size_t>(m.design)].pieces[static_cast<std::size_t>(m.piece)];
         if (pc.box.size() == ws) continue;
-        Edit e = resize_edit(problem, state, m.design, m.piece, ws);
+        Edit e = memo ? memo->resize(problem, state, m.design, m.piece, ws)
+                      : resize_edit(problem, state, m.design, m.piece, ws);
         if (e.fail != FailKind::None) {
           if (priority(e.fail) > priority(reason)) {
             reason = e.fail;
@@ -1195,12 +1250,27 @@ bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p
     cb.members.clear();
     cb.designs = 0;
     cb.alive = false;
+    mark_members_changed(state, ia);
     return true;
   }
   const FailKind kind = reason == FailKind::None ? FailKind::BreaksSemantics : reason;
   record(state, d1, p1, kind, d2, p2, least_worst, reason_design, reason_plane);
   record(state, d2, p2, kind, d1, p1, least_worst, reason_design, reason_plane);
   return false;
+}
+
+void mark_changed(RunState& state, int design) {
+  state.designs[static_cast<std::size_t>(design)].revision = ++state.revisions_given;
+}
+
+void mark_members_changed(RunState& state, int cls) {
+  for (const Member& m : state.classes[static_cast<std::size_t>(cls)].members) mark_changed(state, m.design);
+}
+
+void restore(RunState& state, const RunState& snapshot) {
+  const std::uint64_t given = state.revisions_given;
+  state = snapshot;
+  state.revisions_given = given;
 }
 
 RunResult run(const Problem& problem, std::uint64_t base_seed, std::size_t run_index) {

@@ -4,11 +4,14 @@
 /// contacts (resize with neighbours moved), steps 1 to 4 of the paper's iterative method, and
 /// the post-processing. bipartite.hpp is the public face; this header may change freely.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <random>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -173,10 +176,24 @@ struct DesignState {
   std::vector<std::pair<int, int>> required;
   /// Faces that should stay co-planar.
   std::vector<PlaneGroup> planes;
-  /// Per piece, its current face contacts (empty for dead pieces).
-  std::vector<std::vector<Touch>> touches;
+  /// The current face contacts of every piece, piece after piece (see touches()): one flat list,
+  /// so that copying a design (a snapshot per split attempt) allocates once for all of them.
+  std::vector<Touch> touch_list;
+  /// Piece p's contacts are touch_list[touch_start[p] .. touch_start[p + 1]).
+  std::vector<std::size_t> touch_start;
+  /// Names everything an edit of the design reads as it stands: the members above, and how
+  /// many members the classes of its pieces have. Every change of them gives a revision never
+  /// given before in the run (mark_changed), and undoing changes brings back the revision before
+  /// them (restore), so that what was worked out for a revision holds whenever the design has
+  /// it (ResizeMemo).
+  std::uint64_t revision = 0;
 
-  /// Recomputes `touches` from the boxes.
+  /// Piece p's current face contacts (none for a dead piece), in the order of the other pieces.
+  std::span<const Touch> touches(int p) const {
+    const std::size_t i = static_cast<std::size_t>(p);
+    return {touch_list.data() + touch_start[i], touch_list.data() + touch_start[i + 1]};
+  }
+  /// Recomputes the contacts from the boxes.
   void refresh_touches();
   /// The alive pieces, in index order.
   std::vector<int> alive() const;
@@ -266,7 +283,21 @@ struct RunState {
   std::vector<std::vector<int>> split_order;
   /// Per design, the connectors proposed by post-processing.
   std::vector<std::vector<Proposal>> proposals;
+  /// The last design revision given in the run (DesignState::revision).
+  std::uint64_t revisions_given = 0;
 };
+
+/// Gives design `design` of `state` a fresh revision: to be called on every change of what an
+/// edit of it reads (DesignState::revision).
+void mark_changed(RunState& state, int design);
+
+/// mark_changed for every design with a member in class `cls` (whose membership changes).
+void mark_members_changed(RunState& state, int cls);
+
+/// Sets `state` back to `snapshot`, a copy of it taken earlier in the same run (the design
+/// revisions with it), keeping the count of revisions given so that later changes still get
+/// fresh ones. Assigning into the existing state reuses its buffers.
+void restore(RunState& state, const RunState& snapshot);
 
 /// The read-only description of a co-decomposition problem, shared by all runs.
 class Problem {
@@ -339,11 +370,79 @@ struct RunResult {
   std::size_t run = 0;
 };
 
+/// Four seed words generating exactly what std::seed_seq built from them generates (the
+/// standard fixes the algorithm), with the indices kept by wrapping around instead of by the
+/// divisions of the usual implementation, which are most of the time of seeding std::mt19937_64.
+/// Usable wherever the standard engines take a seed sequence.
+class SeedSequence {
+ public:
+  /// What generate() writes.
+  using result_type = std::uint32_t;
+  /// From the words, in the order std::seed_seq would take them.
+  explicit SeedSequence(const std::array<std::uint32_t, 4>& words) : words_(words) {}
+  /// Fills [begin, end) as std::seed_seq::generate does.
+  template <class It>
+  void generate(It begin, It end) const {
+    const std::size_t n = static_cast<std::size_t>(end - begin);
+    if (n == 0) return;
+    std::fill(begin, end, result_type{0x8b8b8b8bu});
+    const std::size_t s = words_.size();
+    const std::size_t t = n >= 623 ? 11 : n >= 68 ? 7 : n >= 39 ? 5 : n >= 7 ? 3 : (n - 1) / 2;
+    const std::size_t p = (n - t) / 2;
+    const std::size_t q = p + t;
+    const std::size_t m = std::max(s + 1, n);
+    const auto mix = [](result_type x) { return static_cast<result_type>(x ^ (x >> 27)); };
+    // k mod n, (k + p) mod n, (k + q) mod n and (k - 1) mod n, stepped along with k.
+    std::size_t kn = 0;
+    std::size_t kp = p % n;
+    std::size_t kq = q % n;
+    std::size_t before = n - 1;
+    const auto step = [n](std::size_t& i) { i = i + 1 == n ? 0 : i + 1; };
+    for (std::size_t k = 0; k < m; ++k) {
+      const result_type r1 =
+          static_cast<result_type>(1664525u * mix(static_cast<result_type>(begin[kn] ^ begin[kp] ^ begin[before])));
+      const result_type add = k == 0 ? static_cast<result_type>(s)
+                                     : static_cast<result_type>(kn + (k <= s ? words_[k - 1] : 0u));
+      const result_type r2 = static_cast<result_type>(r1 + add);
+      begin[kp] = static_cast<result_type>(begin[kp] + r1);
+      begin[kq] = static_cast<result_type>(begin[kq] + r2);
+      begin[kn] = r2;
+      before = kn;
+      step(kn);
+      step(kp);
+      step(kq);
+    }
+    for (std::size_t k = m; k < m + n; ++k) {
+      const result_type r3 = static_cast<result_type>(
+          1566083941u * mix(static_cast<result_type>(begin[kn] + begin[kp] + begin[before])));
+      const result_type r4 = static_cast<result_type>(r3 - kn);
+      begin[kp] = static_cast<result_type>(begin[kp] ^ r3);
+      begin[kq] = static_cast<result_type>(begin[kq] ^ r4);
+      begin[kn] = r4;
+      before = kn;
+      step(kn);
+      step(kp);
+      step(kq);
+    }
+  }
+  /// The number of words.
+  std::size_t size() const { return words_.size(); }
+  /// Copies the words to `out`.
+  template <class Out>
+  void param(Out out) const {
+    std::copy(words_.begin(), words_.end(), out);
+  }
+
+ private:
+  std::array<std::uint32_t, 4> words_;
+};
+
 /// A deterministic random source: std::mt19937_64 plus draws whose algorithm is fixed here
 /// (the standard's distributions are not the same across libraries).
 class Random {
  public:
-  /// Seeded from two words (the stage's base seed and the run index) through std::seed_seq.
+  /// Seeded from two words (the stage's base seed and the run index) as through std::seed_seq
+  /// (by SeedSequence, which generates the same).
   Random(std::uint64_t base, std::uint64_t run);
   /// Uniform in [0, 1).
   double uniform();
@@ -433,6 +532,26 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
 /// changed sides and keeping the cheapest valid edit.
 Edit resize_edit(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
 
+/// resize_edit's outcomes for the states of one run, by design revision (DesignState::revision):
+/// the same resize asked again of a design with the same revision (another candidate pair
+/// wanting it, a change made elsewhere in between, a split undone) is answered without working
+/// it out again.
+class ResizeMemo {
+ public:
+  /// resize_edit(problem, state, design_index, piece, size), remembered.
+  const Edit& resize(const Problem& problem, const RunState& state, int design_index, int piece, const Vec3i& size);
+
+ private:
+  struct Key {
+    std::uint64_t revision;
+    int design;
+    int piece;
+    Vec3i size;
+    auto operator<=>(const Key&) const = default;
+  };
+  std::map<Key, Edit> edits_;
+};
+
 /// Applies an edit (boxes, references of moved pieces, moves, singleton class sizes, touches).
 void commit(RunState& state, int design_index, const Edit& edit);
 
@@ -440,7 +559,8 @@ void commit(RunState& state, int design_index, const Edit& edit);
 std::pair<int, int> split_piece(RunState& state, int d, int p, int axis, Length at);
 
 /// Forms the correspondence (d1, p1) - (d2, p2) as step 3 does (resizing with the least change,
-/// the classes of both together). Records failures. True on success.
-bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2);
+/// the classes of both together). Records failures. True on success. With `memo`, the resizes
+/// are looked up there first.
+bool form(const Problem& problem, RunState& state, int d1, int p1, int d2, int p2, ResizeMemo* memo = nullptr);
 
 }  // namespace rif::plugins::decomposers::engine

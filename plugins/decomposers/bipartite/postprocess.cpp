@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
@@ -80,8 +81,11 @@ Frames make_frames(const RunState& state) {
     for (int p : f.order[d]) {
       const Piece& pc = ds.pieces[static_cast<std::size_t>(p)];
       const Vec3i s = f.size[static_cast<std::size_t>(f.part_of_class[static_cast<std::size_t>(pc.cls)])];
+      const Vec3i want = pc.box.size();
       for (const Rotation& r : Rotation::all()) {
-        if (r.apply(Box{{0, 0, 0}, s}).size() == pc.box.size())
+        // The box [0, s] turned by r spans |r s| on each axis.
+        const Vec3i turned = r.apply(s);
+        if (std::abs(turned.x) == want.x && std::abs(turned.y) == want.y && std::abs(turned.z) == want.z)
           f.candidates[d][static_cast<std::size_t>(p)].push_back(r);
       }
     }
@@ -110,7 +114,7 @@ void connections_of(const RunState& state, std::size_t d, int p, const Transform
   const DesignState& ds = state.designs[d];
   const Transform to_local = pose.inverse();
   const Box& box = ds.pieces[static_cast<std::size_t>(p)].box;
-  for (const Touch& t : ds.touches[static_cast<std::size_t>(p)]) {
+  for (const Touch& t : ds.touches(p)) {
     const auto c = face_contact(box, ds.pieces[static_cast<std::size_t>(t.other)].box);
     if (!c) continue;
     out.push_back(Conn{static_cast<int>(d), p, t.other, to_local.apply(c->normal), to_local.apply(c->rectangle)});
@@ -339,7 +343,7 @@ void merge_joints(const Problem& problem, RunState& state) {
             const auto add_around = [&]() {
               for (const auto& [p, box] : e.boxes) {
                 add_piece(p);
-                for (const Touch& t : state.designs[d].touches[static_cast<std::size_t>(p)]) add_piece(t.other);
+                for (const Touch& t : state.designs[d].touches(p)) add_piece(t.other);
               }
             };
             // Tried in place and undone by the inverse edit (moves only, so references and
@@ -491,6 +495,7 @@ void extra_parts(const Problem& problem, RunState& state) {
         state.classes.push_back(std::move(cls));
         state.failures[d].resize(ds.pieces.size());
         ds.refresh_touches();
+        mark_changed(state, static_cast<int>(d));
       }
       state.proposals[d].push_back(pr);
     }

@@ -118,6 +118,28 @@ TEST(CoConstruction, AsksForAnExtraPartWhenNoPlanExistsWithoutIt) {
   EXPECT_TRUE(dd.weak_edges.empty());
 }
 
+TEST(CoConstruction, SearchesOnPastItsNodeBudgetsRatherThanGiveUpWithTimeLeft) {
+  // Node budgets of one, and nothing else to try (no association breaks, no other
+  // decomposition, no extra parts): every search ends on its budget, not a proof. The planner
+  // must still search on, within its time budget, and find the plan office_boxes has.
+  pipeline::RunOptions options;
+  options.output_dir = test::scratch_dir("co-construction-past-budget");
+  const pipeline::ExperimentRun r = pipeline::run_experiment(
+      test::source_path("configs/office_boxes.yaml"),
+      {"pipeline.plan.options.fallback_nodes=1", "pipeline.plan.options.tree_candidates=1",
+       "pipeline.plan.options.break_association=false", "pipeline.plan.options.try_alternatives=false",
+       "pipeline.plan.options.extra_parts=false", "pipeline.plan.options.minimize_keys=false"},
+      test::shared_registry(), options, "plan");
+  const JointPlan& plan = r.context->get<JointPlan>();
+  EXPECT_TRUE(judge_joint_plan(plan, 3).empty());
+  bool past_budget = false;
+  for (const auto& [figure, value] : plan.stats.figures)
+    if (figure == "found_past_node_budget") past_budget = value == 1.0;
+  EXPECT_TRUE(past_budget);
+  EXPECT_EQ(plan.stats.association_breaks, 0u);
+  EXPECT_EQ(plan.stats.decomposition_rank, 0u);
+}
+
 TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
   for (const std::string& name : test::paper_experiments()) {
     pipeline::RunOptions options;

@@ -621,6 +621,10 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
 
   std::string failures;
   bool any_budget = false;
+  // The first attempt that ended on a search budget rather than a proof, for the last resort
+  // below (with its rank and association breaks).
+  std::shared_ptr<const PlanningProblem> first_unfinished;
+  std::size_t first_unfinished_rank = 0, first_unfinished_breaks = 0;
   // With `resume`, the problem an earlier pass solved is searched first, as that pass reached it
   // (rank, association breaks): a plan whose solids fail usually fails by a joint or two, not
   // by its poses. Then every decomposition from the best, as usual.
@@ -676,6 +680,11 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
         // easier space, so go on as after an exhausted search while time remains.
         any_budget = true;
         last = "not found within the search budgets";
+        if (!first_unfinished) {
+          first_unfinished = current;
+          first_unfinished_rank = rank;
+          first_unfinished_breaks = breaks;
+        }
         if (Clock::now() >= deadline) break;
       } else {
         last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
@@ -695,6 +704,44 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
                                                      : std::string("decomposition ") + std::to_string(rank)) +
                 ": " + last +
                 " (" + std::to_string(breaks) + " association breaks)";
+  }
+
+  // Last resort: every way out of the budgets (association breaks, the other decompositions,
+  // extra parts) is spent and time remains. The first unfinished search goes on without its
+  // node budget, to a plan or a proof, within the time budget: the node budgets only choose
+  // between trying other poses and searching on, and a search that could finish must not give
+  // up in a fraction of the time allowed (four dissimilar designs sharing almost no part need
+  // ~700,000 nodes, 0.3 s, where the budget is 20,000).
+  if (out.codes.empty() && first_unfinished && options_.fallback_nodes != 0 && Clock::now() < deadline) {
+    TreePlanner planner(*first_unfinished, *first_unfinished->checker, options_, deadline);
+    Attempt a = tree_then_decisive(planner, *first_unfinished, *first_unfinished->checker, deadline, 0, gate);
+    out.stats.candidates += a.candidates;
+    out.stats.backtracks += a.backtracks;
+    const std::string which = "decomposition " + std::to_string(first_unfinished_rank) + " with " +
+                              std::to_string(first_unfinished_breaks) + " association breaks";
+    if (a.status == PlanSearchStatus::Found) {
+      out.codes = std::move(a.codes);
+      out.problem = first_unfinished;
+      out.tree = planner.tree();
+      out.stats.association_breaks = first_unfinished_breaks;
+      out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
+                           {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
+                           {"candidates", static_cast<double>(a.candidates)},
+                           {"backtracks", static_cast<double>(a.backtracks)},
+                           {"nodes_without_lig", static_cast<double>(a.without_lig)},
+                           {"decomposition_rank", static_cast<double>(first_unfinished_rank)},
+                           {"association_breaks", static_cast<double>(first_unfinished_breaks)},
+                           {"found_by_fallback", 1.0},
+                           {"found_past_node_budget", 1.0},
+                           {"seconds_to_first_plan", since(start)}};
+      ctx.info("co_construction: no plan within the node budgets; the search on " + which +
+               " went on without them and found one after " + std::to_string(a.candidates) + " candidates, " +
+               std::to_string(since(start)) + " s");
+    } else {
+      failures += "; then " + which + " searched on without the node budgets: " +
+                  (a.status == PlanSearchStatus::Exhausted ? std::string("proven impossible with these poses")
+                                                           : std::string("time budget spent"));
+    }
   }
 
   const auto geometry_note = [&] {

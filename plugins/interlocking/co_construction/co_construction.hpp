@@ -76,6 +76,9 @@ class CoConstruction : public pipeline::InterlockingStage {
     std::size_t tree_candidates = 3000;
     /// Search nodes the decisive order may use after the tree order's budget, before the
     /// planner breaks an association instead (0: no limit, i.e. until a proof or the time).
+    /// When every break, decomposition and extra part has been tried and time remains, the
+    /// first search that ended on this budget goes on without it (figure
+    /// found_past_node_budget), so a budget never turns a plan that exists into a failure.
     std::size_t fallback_nodes = 20000;
     /// Wall-clock cap of the whole planning, seconds (the candidate and node budgets above end
     /// the search first in practice; only this cap depends on the machine's speed).

@@ -619,6 +619,22 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       options_.extra_parts ? with_extra_parts(problem->decomposition, &extra_added) : Decomposition{};
   if (extra_added > 0) decompositions.push_back(&with_extra);
 
+  // Takes the plan attempt `a` found on `solved` as the outcome, with the search's figures.
+  const auto adopt = [&](Attempt& a, const TreePlanner& planner, const std::shared_ptr<const PlanningProblem>& solved,
+                         std::size_t rank, std::size_t breaks) {
+    out.codes = std::move(a.codes);
+    out.problem = solved;
+    out.tree = planner.tree();
+    out.stats.association_breaks = breaks;
+    out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
+                         {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
+                         {"candidates", static_cast<double>(a.candidates)},
+                         {"backtracks", static_cast<double>(a.backtracks)},
+                         {"nodes_without_lig", static_cast<double>(a.without_lig)},
+                         {"decomposition_rank", static_cast<double>(rank)},
+                         {"association_breaks", static_cast<double>(breaks)}};
+    if (a.by_fallback) out.stats.figures.push_back({"found_by_fallback", 1.0});
+  };
   std::string failures;
   bool any_budget = false;
   // The first attempt that ended on a search budget rather than a proof, for the last resort
@@ -648,18 +664,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       out.stats.candidates += a.candidates;
       out.stats.backtracks += a.backtracks;
       if (a.status == PlanSearchStatus::Found) {
-        out.codes = std::move(a.codes);
-        out.problem = current;
-        out.tree = planner.tree();
-        out.stats.association_breaks = breaks;
-        out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
-                             {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
-                             {"candidates", static_cast<double>(a.candidates)},
-                             {"backtracks", static_cast<double>(a.backtracks)},
-                             {"nodes_without_lig", static_cast<double>(a.without_lig)},
-                             {"decomposition_rank", static_cast<double>(rank)},
-                             {"association_breaks", static_cast<double>(breaks)}};
-        if (a.by_fallback) out.stats.figures.push_back({"found_by_fallback", 1.0});
+        adopt(a, planner, current, rank, breaks);
         if (decompositions[rank] == &with_extra) {
           out.stats.figures.push_back({"extra_parts_inserted", static_cast<double>(extra_added)});
           ctx.info("co_construction: no plan without extra parts; planned with the " + std::to_string(extra_added) +
@@ -720,20 +725,9 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
     const std::string which = "decomposition " + std::to_string(first_unfinished_rank) + " with " +
                               std::to_string(first_unfinished_breaks) + " association breaks";
     if (a.status == PlanSearchStatus::Found) {
-      out.codes = std::move(a.codes);
-      out.problem = first_unfinished;
-      out.tree = planner.tree();
-      out.stats.association_breaks = first_unfinished_breaks;
-      out.stats.figures = {{"substructures", static_cast<double>(planner.substructures().size())},
-                           {"tree_nodes", static_cast<double>(planner.forest().nodes.size())},
-                           {"candidates", static_cast<double>(a.candidates)},
-                           {"backtracks", static_cast<double>(a.backtracks)},
-                           {"nodes_without_lig", static_cast<double>(a.without_lig)},
-                           {"decomposition_rank", static_cast<double>(first_unfinished_rank)},
-                           {"association_breaks", static_cast<double>(first_unfinished_breaks)},
-                           {"found_by_fallback", 1.0},
-                           {"found_past_node_budget", 1.0},
-                           {"seconds_to_first_plan", since(start)}};
+      adopt(a, planner, first_unfinished, first_unfinished_rank, first_unfinished_breaks);
+      out.stats.figures.push_back({"found_past_node_budget", 1.0});
+      out.stats.figures.push_back({"seconds_to_first_plan", since(start)});
       ctx.info("co_construction: no plan within the node budgets; the search on " + which +
                " went on without them and found one after " + std::to_string(a.candidates) + " candidates, " +
                std::to_string(since(start)) + " s");

@@ -106,10 +106,7 @@ TEST(CoConstruction, AsksForAnExtraPartWhenNoPlanExistsWithoutIt) {
   EXPECT_EQ(plan.designs[0].keys.size(), 1u);
   EXPECT_TRUE(plan.designs[0].interlocking);
   EXPECT_TRUE(judge_joint_plan(plan, 1).empty());
-  bool reported = false;
-  for (const auto& [figure, value] : plan.stats.figures)
-    if (figure == "extra_parts_inserted") reported = value == 1.0;
-  EXPECT_TRUE(reported);
+  EXPECT_EQ(plan.stats.figure("extra_parts_inserted"), 1.0);
   // The connector is a proper cage of the design: it touches both boards and overlaps neither.
   const DecomposedDesign& dd = plan.decomposition.designs[0];
   ASSERT_EQ(dd.cages.size(), 3u);
@@ -132,10 +129,7 @@ TEST(CoConstruction, SearchesOnPastItsNodeBudgetsRatherThanGiveUpWithTimeLeft) {
       test::shared_registry(), options, "plan");
   const JointPlan& plan = r.context->get<JointPlan>();
   EXPECT_TRUE(judge_joint_plan(plan, 3).empty());
-  bool past_budget = false;
-  for (const auto& [figure, value] : plan.stats.figures)
-    if (figure == "found_past_node_budget") past_budget = value == 1.0;
-  EXPECT_TRUE(past_budget);
+  EXPECT_EQ(plan.stats.figure("found_past_node_budget"), 1.0);
   EXPECT_EQ(plan.stats.association_breaks, 0u);
   EXPECT_EQ(plan.stats.decomposition_rank, 0u);
 }
@@ -183,11 +177,8 @@ TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
     }
     // The tidy pass is a preference: it never makes the undesirable estimate worse, and the plan
     // it leaves is the one whose estimate is reported.
-    double before = -1, after = -1;
-    for (const auto& [figure, value] : plan.stats.figures) {
-      if (figure == "undesirable_before_tidy") before = value;
-      if (figure == "undesirable_after_tidy") after = value;
-    }
+    const double before = plan.stats.figure("undesirable_before_tidy").value_or(-1);
+    const double after = plan.stats.figure("undesirable_after_tidy").value_or(-1);
     ASSERT_GE(before, 0.0) << name;
     EXPECT_LE(after, before) << name;
     EXPECT_NEAR(score_undesirable(plan).penalty(), after, 1e-6) << name;

@@ -25,11 +25,7 @@ pipeline::ExperimentRun plan_of(const std::string& name, const std::vector<std::
                                   options, "plan");
 }
 
-double figure(const JointPlan& plan, const std::string& name) {
-  for (const auto& [f, v] : plan.stats.figures)
-    if (f == name) return v;
-  return -1;
-}
+double figure(const JointPlan& plan, const std::string& name) { return plan.stats.figure(name).value_or(-1); }
 
 // Two boards side by side, 100 mm apart in x: placements, keys and steps given by hand.
 GeometricInput two_boards(Length gap) {

@@ -80,14 +80,7 @@ Decomposition frame_fixture() {
 // ---------------------------------------------------------------------------------------------
 // Shipped experiments, decomposed once per test binary.
 
-const Registry& registry() {
-  static const Registry r = [] {
-    Registry reg;
-    plugins::register_all(reg);
-    return reg;
-  }();
-  return r;
-}
+const Registry& registry() { return plugins::builtin_registry(); }
 
 struct Experiment {
   Decomposition decomposition;

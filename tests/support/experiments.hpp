@@ -29,14 +29,7 @@ inline std::vector<std::string> paper_experiments() {
 // The default catalog (joints.mortise_tenon, joints.halved, joints.dovetail), owned.
 using Catalog = pipeline::JointCatalog;
 
-inline const Registry& shared_registry() {
-  static const Registry registry = [] {
-    Registry r;
-    plugins::register_all(r);
-    return r;
-  }();
-  return registry;
-}
+inline const Registry& shared_registry() { return plugins::builtin_registry(); }
 
 inline const Catalog& default_catalog() {
   static const Catalog catalog =

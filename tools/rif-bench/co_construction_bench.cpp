@@ -54,13 +54,10 @@ void BM_CoConstruction(benchmark::State& state) {
     for (const auto& t : run.timings)
       if (t.id == "plan") plan_seconds = t.seconds;
     const rif::JointPlan& plan = run.context->get<rif::JointPlan>();
-    for (const auto& [figure, value] : plan.stats.figures) {
-      if (figure == "geometry_seconds") {
-        plan_seconds -= value;
-        geometry_seconds += value;
-      }
-      if (figure == "geometry_tests") geometry_tests = value;
-    }
+    const double geometry = plan.stats.figure("geometry_seconds").value_or(0.0);
+    plan_seconds -= geometry;
+    geometry_seconds += geometry;
+    geometry_tests = plan.stats.figure("geometry_tests").value_or(0.0);
     state.SetIterationTime(plan_seconds);
     seconds += plan_seconds;
     runs += 1;
@@ -90,10 +87,10 @@ void BM_CoConstruction(benchmark::State& state) {
   state.counters["b2_trials"] = static_cast<double>(b2.trials);
   state.counters["b2_first_valid_seconds"] = found ? b2.first_valid_seconds : 0.0;
   state.counters["co_over_b2"] = found && b2.first_valid_seconds > 0 ? (seconds / runs) / b2.first_valid_seconds : 0.0;
-  state.counters["paper_seconds"] = e.co_construction_seconds;
+  state.counters["paper_seconds"] = e.table1().construction_seconds;
   state.counters["geometry_seconds"] = runs > 0 ? geometry_seconds / runs : 0.0;
   state.counters["geometry_tests"] = geometry_tests;
-  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.co_construction_seconds : 0.0;
+  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.table1().construction_seconds : 0.0;
   state.counters["max_keys"] = keys;
   state.counters["association_breaks"] = breaks;
   state.counters["decomposition_rank"] = rank;

@@ -58,8 +58,8 @@ void BM_Decomposition(benchmark::State& state) {
     benchmark::DoNotOptimize(d.stats.common_parts);
   }
   state.counters["common_parts"] = static_cast<double>(d.stats.common_parts);
-  state.counters["paper_parts"] = e.common_parts;
-  state.counters["paper_seconds"] = e.co_decomposition_seconds;
+  state.counters["paper_parts"] = e.table1().common_parts;
+  state.counters["paper_seconds"] = e.table1().decomposition_seconds;
   state.counters["unmatched"] = static_cast<double>(d.unmatched.size());
   state.counters["objective"] = d.stats.objective;
 }
@@ -106,9 +106,9 @@ void BM_DecompositionMeshExperiment(benchmark::State& state) {
     unmatched = static_cast<double>(d.unmatched.size());
   }
   state.counters["common_parts"] = parts;
-  state.counters["paper_parts"] = e.common_parts;
-  state.counters["paper_seconds"] = e.co_decomposition_seconds;
-  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.co_decomposition_seconds : 0.0;
+  state.counters["paper_parts"] = e.table1().common_parts;
+  state.counters["paper_seconds"] = e.table1().decomposition_seconds;
+  state.counters["percent_of_paper"] = runs > 0 ? 100.0 * (seconds / runs) / e.table1().decomposition_seconds : 0.0;
   state.counters["unmatched"] = unmatched;
 }
 BENCHMARK(BM_DecompositionMeshExperiment)->DenseRange(0, 6)->UseManualTime()->Iterations(5)->Unit(benchmark::kMillisecond);

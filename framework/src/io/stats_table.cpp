@@ -124,13 +124,8 @@ std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::St
   line("T-co-C (s)", ours_time(t_c), paper ? seconds_text(paper->construction_seconds, 1) : "");
   // The paper's T-co-C is planning alone; ours includes judging plans by their part solids
   // (the check rif verify makes), which the paper did not do. Say how much of it that was.
-  const auto figure = [&](std::string_view name) -> std::optional<double> {
-    for (const auto& [key, value] : plan.stats.figures)
-      if (key == name) return value;
-    return std::nullopt;
-  };
-  if (const std::optional<double> geometry = figure("geometry_seconds"); geometry && t_c) {
-    const std::optional<double> tests = figure("geometry_tests");
+  if (const std::optional<double> geometry = plan.stats.figure("geometry_seconds"); geometry && t_c) {
+    const std::optional<double> tests = plan.stats.figure("geometry_tests");
     const auto n = tests ? static_cast<long long>(*tests) : 0;
     const std::string count = tests ? " (" + std::to_string(n) + (n == 1 ? " plan)" : " plans)") : "";
     line("of which plans judged by their solids (s)" + count, seconds_text(*geometry, 3), paper ? "-" : "");

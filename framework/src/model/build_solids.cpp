@@ -43,7 +43,7 @@ bool contains(const Box& outer, const Box& inner) {
 
 // `a` less `b`, as up to six disjoint boxes.
 std::vector<Box> subtract(const Box& a, const Box& b) {
-  if (!a.intersected(b).is_proper()) return {a};
+  if (!a.overlaps_interior(b)) return {a};
   std::vector<Box> out;
   Box rest = a;
   for (int ax = 0; ax < 3; ++ax) {
@@ -218,18 +218,7 @@ std::optional<Box> bounds_of(const std::vector<AddedBox>& list) {
 }
 
 // Whether `a` and `b` (nullopt: nothing) share volume.
-bool meet(const std::optional<Box>& a, const std::optional<Box>& b) {
-  return a && b && a->intersected(*b).is_proper();
-}
-
-// `b` grown by `by` on every side.
-Box grown(Box b, Length by) {
-  for (int ax = 0; ax < 3; ++ax) {
-    b.min[ax] -= by;
-    b.max[ax] += by;
-  }
-  return b;
-}
+bool meet(const std::optional<Box>& a, const std::optional<Box>& b) { return a && b && a->overlaps_interior(*b); }
 
 // Cuts `cut` (in the list's frame) out of every box of `list`, keeping each piece once. A list
 // whose boxes are all proper and none of which meets `cut` is left as it is, without a pass:
@@ -237,7 +226,7 @@ Box grown(Box b, Length by) {
 // makes this call many thousand times per plan, nearly always for a cut far from the list.
 void cut_out(std::vector<AddedBox>& list, const Box& cut) {
   const bool untouched = std::all_of(list.begin(), list.end(), [&](const AddedBox& a) {
-    return a.local.is_proper() && !a.local.intersected(cut).is_proper();
+    return a.local.is_proper() && !a.local.overlaps_interior(cut);
   });
   if (untouched) return;
   std::vector<AddedBox> next;
@@ -419,7 +408,7 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
       } else {
         bool receives = false;
         for (const Cutter& a : cuts)
-          if (a.op == CutterOp::Add && idx(a.part) != x && c.box.intersected(a.box).is_proper()) receives = true;
+          if (a.op == CutterOp::Add && idx(a.part) != x && c.box.overlaps_interior(a.box)) receives = true;
         if (!receives) cutters[cage[x]->part.value].add(half[x], CutterOp::Remove, inverse[x].apply(c.box), c.role);
       }
     }
@@ -477,7 +466,7 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
     for (std::size_t k = 0; k < order.size(); ++k) {
       if (const std::optional<Box> local = bounds_of(added[order[k].second.value])) {
         bounds[k] = dd.cages[order[k].first].pose.apply(*local);
-        reach[k] = grown(*bounds[k], gap);
+        reach[k] = bounds[k]->grown(gap);
       }
     }
     for (std::size_t k = 1; k < order.size(); ++k) {
@@ -488,7 +477,7 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
         if (dd.cages[cm].part == dd.cages[ck].part) continue;  // one board: never two of it at one place
         if (!meet(bounds[k], reach[m])) continue;
         std::vector<Box> others;
-        for (const AddedBox& a : added[hm.value]) others.push_back(grown(inv.apply(dd.cages[cm].pose.apply(a.local)), gap));
+        for (const AddedBox& a : added[hm.value]) others.push_back(inv.apply(dd.cages[cm].pose.apply(a.local)).grown(gap));
         for (const Box& other : others) cut_out(added[hk.value], other);
       }
     }
@@ -525,7 +514,7 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
           if (dd.cages[st].part.value >= halves_of.size()) continue;
           // Nothing below happens when the leaving part's material, swept, misses the staying
           // part's box and material.
-          if (!leaving_sweep.intersected(dd.cages[st].box).is_proper() && !meet(leaving_sweep, bounds.of_cage[st]))
+          if (!leaving_sweep.overlaps_interior(dd.cages[st].box) && !meet(leaving_sweep, bounds.of_cage[st]))
             continue;
           // A leaving tenon that would run into a staying part it is not in: a channel there
           // would cut that part through (and may open the mortises that hold it), so the
@@ -537,11 +526,11 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
             const HalfJointId hg = leaving_halves[ig];
             // Nothing to cut back when the material's whole sweep misses the host.
             const std::optional<Box>& bg = bounds.of_half[g][ig];
-            if (!bg || !sweep(*bg, m.direction).intersected(host).is_proper()) continue;
+            if (!bg || !sweep(*bg, m.direction).overlaps_interior(host)) continue;
             const std::vector<AddedBox> ag = added[hg.value];
             for (const AddedBox& a : ag) {
               const Box wa = dd.cages[g].pose.apply(a.local);
-              if (wa.intersected(host).is_proper() || !sweep(wa, m.direction).intersected(host).is_proper()) continue;
+              if (wa.overlaps_interior(host) || !sweep(wa, m.direction).overlaps_interior(host)) continue;
               clip(g, hg, sweep(host, opposite(m.direction)));
             }
           }
@@ -560,7 +549,7 @@ ShapedMaterial shape_material(const JointPlan& plan, const std::vector<JointCuts
               for (const AddedBox& a : ag)
                 for (const AddedBox& b : as) {
                   const Box wa = dd.cages[g].pose.apply(a.local), wb = dd.cages[st].pose.apply(b.local);
-                  if (!sweep(wa, m.direction).intersected(wb).is_proper()) continue;
+                  if (!sweep(wa, m.direction).overlaps_interior(wb)) continue;
                   if (clip_staying) clip(st, hs, sweep(wa, m.direction));
                   else clip(g, hg, sweep(wb, opposite(m.direction)));
                 }
@@ -609,7 +598,7 @@ std::vector<CutterSet> finish_cutters(const JointPlan& plan, ShapedMaterial shap
           for (const HalfJointId h : halves_of[X.part.value])
             for (const AddedBox& a : added[h.value]) {
               const Box b = to_y.apply(X.pose.apply(a.local));
-              if (b.intersected(own_y).is_proper()) per_host[Y.part.value].push_back({di, cx, cy, h, b});
+              if (b.overlaps_interior(own_y)) per_host[Y.part.value].push_back({di, cx, cy, h, b});
             }
         }
       }
@@ -622,11 +611,11 @@ std::vector<CutterSet> finish_cutters(const JointPlan& plan, ShapedMaterial shap
           if (ek.design == em.design) continue;  // within a design: done above
           const DecomposedDesign& dk = d.designs[ek.design];
           if (d.designs[em.design].cages[em.cage_x].part == dk.cages[ek.cage_x].part) continue;
-          const Box o = grown(em.in_host, gap);
-          if (!o.intersected(ek.in_host).is_proper()) continue;
+          const Box o = em.in_host.grown(gap);
+          if (!o.overlaps_interior(ek.in_host)) continue;
           // Tenons that share room in the partner (of parts taking each other's place in two
           // designs) share one pocket: nothing to keep apart.
-          if (em.in_host.intersected(ek.in_host).is_proper()) continue;
+          if (em.in_host.overlaps_interior(ek.in_host)) continue;
           const std::size_t id = choice.cross_seen++;
           if (id >= choice.cross.size() || !choice.cross[id]) continue;
           // o in the frame of ek's part: host frame -> world of ek's design -> ek's part.
@@ -657,7 +646,7 @@ std::vector<CutterSet> finish_cutters(const JointPlan& plan, ShapedMaterial shap
         std::vector<const AddedBox*> entering;
         for (const HalfJointId hx : halves_of[cage[x]->part.value])
           for (const AddedBox& a : added[hx.value])
-            if (a.local.intersected(host_local).is_proper()) entering.push_back(&a);
+            if (a.local.overlaps_interior(host_local)) entering.push_back(&a);
         for (const AddedBox* ap : entering) {
           const AddedBox& a = *ap;
           Box swept = cage[x]->pose.apply(a.local);
@@ -693,25 +682,26 @@ std::vector<CutterSet> finish_cutters(const JointPlan& plan, ShapedMaterial shap
     const auto sweep = [&](const Box& b, Direction dir) { return swept_past(b, dir, all); };
     const auto channel = [&](const Box& path, std::size_t into, JointRole role) {
       const Box& host = dd.cages[into].box;
-      if (!path.intersected(host).is_proper()) return;
+      if (!path.overlaps_interior(host)) return;
       const Box pocket = pocket_for(path, host, clearance);
       if (!pocket.is_proper()) return;
       const HalfJointId any = halves_of[dd.cages[into].part.value].empty() ? HalfJointId{} : halves_of[dd.cages[into].part.value].front();
       cutters[dd.cages[into].part.value].add(any, CutterOp::Remove, dd.cages[into].pose.inverse().apply(pocket), role);
     };
-    // Per cage, the box holding its material (improper: none), to skip pairs that cannot meet.
-    std::vector<Box> held(n, Box{});
-    for (std::size_t c = 0; c < n; ++c)
-      for (std::size_t k = 0; k < world[c].size(); ++k) held[c] = k == 0 ? world[c][k].first : held[c].united(world[c][k].first);
+    // Per cage, the box holding its material, to skip pairs that cannot meet.
+    const std::vector<std::optional<Box>> held = half_bounds(dd, halves_of, added).of_cage;
+    const auto reaches = [&](std::size_t from, Direction dir, std::size_t into) {
+      return held[from] && sweep(*held[from], dir).overlaps_interior(dd.cages[into].box);
+    };
     for (const RemovalStep& step : removal_steps(plan.designs[di].disassembly, n)) {
       const DisassemblyMove& m = *step.move;
       for (const std::size_t s : step.staying) {
         for (const std::size_t g : m.parts) {
           // A staying tenon, met by a leaving part: relative to it, the tenon moves the other way.
-          if (!world[s].empty() && sweep(held[s], opposite(m.direction)).intersected(dd.cages[g].box).is_proper())
+          if (reaches(s, opposite(m.direction), g))
             for (const auto& [b, role] : world[s]) channel(sweep(b, opposite(m.direction)), g, role);
           // A leaving tenon, running into a part that stays.
-          if (!world[g].empty() && sweep(held[g], m.direction).intersected(dd.cages[s].box).is_proper())
+          if (reaches(g, m.direction, s))
             for (const auto& [b, role] : world[g]) channel(sweep(b, m.direction), s, role);
         }
       }
@@ -843,14 +833,14 @@ std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& s
       const BoxSolid& b = placed.at(j.cage_b.value);
       near.clear();
       // Only boxes within delta of the other solid's bounds can be in such a pair.
-      const Box a_reach = grown(bounds.at(j.cage_a.value), delta);
-      const Box b_reach = grown(bounds.at(j.cage_b.value), delta);
+      const Box a_reach = bounds.at(j.cage_a.value).grown(delta);
+      const Box b_reach = bounds.at(j.cage_b.value).grown(delta);
       b_close.clear();
       for (const Box& y : b.boxes)
         if (y.overlaps_interior(a_reach)) b_close.push_back(y);
       for (const Box& x : a.boxes) {
         if (!x.overlaps_interior(b_reach)) continue;
-        const Box reach = grown(x, delta);
+        const Box reach = x.grown(delta);
         for (const Box& y : b_close)
           if (reach.overlaps_interior(y)) near.emplace_back(x, y);
       }
@@ -962,19 +952,22 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
       best = lost_clip;
       cut = clip;
     }
-    // Then each cross-design cut-back, kept only when it gives back a blocking. They change
-    // the later passes alone, so the earlier ones are made once for all of them.
-    const ShapedMaterial shaped = shape_material(plan, joints, swap, out.clearance, cut.clip_leaving);
-    const auto lost_with_cross = [&](const CutChoice& c) {
-      return lost_blockings(plan, solid_cache.solids(finish_cutters(plan, shaped, out.clearance, c)), out.clearance);
-    };
-    lost_with_cross(cut);
-    const std::size_t n = std::min<std::size_t>(cut.cross_seen, 400);
-    cut.cross.assign(n, 0);
-    for (std::size_t i = 0; i < n && best > 0; ++i) {
-      cut.cross[i] = 1;
-      const std::size_t l = lost_with_cross(cut);
-      if (l < best) best = l; else cut.cross[i] = 0;
+    // Then each cross-design cut-back, kept only when it gives back a blocking (none is made,
+    // an empty `cross`, when no blocking is lost). They change the later passes alone, so the
+    // earlier ones are made once for all of them.
+    if (best > 0) {
+      const ShapedMaterial shaped = shape_material(plan, joints, swap, out.clearance, cut.clip_leaving);
+      const auto lost_with_cross = [&](const CutChoice& c) {
+        return lost_blockings(plan, solid_cache.solids(finish_cutters(plan, shaped, out.clearance, c)), out.clearance);
+      };
+      finish_cutters(plan, shaped, out.clearance, cut);  // counts the cut-backs there are (cut.cross_seen)
+      const std::size_t n = std::min<std::size_t>(cut.cross_seen, 400);
+      cut.cross.assign(n, 0);
+      for (std::size_t i = 0; i < n && best > 0; ++i) {
+        cut.cross[i] = 1;
+        const std::size_t l = lost_with_cross(cut);
+        if (l < best) best = l; else cut.cross[i] = 0;
+      }
     }
   }
   // The penalty of a choice of swaps when it is below `bound`, else nothing. Its terms are

@@ -58,6 +58,15 @@ const DecomposedCage* DecomposedDesign::find(std::string_view label) const {
   return nullptr;
 }
 
+void DecomposedDesign::refresh_parts_graph() {
+  std::vector<Box> boxes;
+  boxes.reserve(cages.size());
+  for (const DecomposedCage& c : cages) boxes.push_back(c.box);
+  parts_graph = PartsGraph::from_boxes(boxes);
+  for (const DecomposedCage& c : cages) parts_graph.set_part(c.id, c.part);
+  weak_edges = parts_graph.edges_in_no_short_cycle();
+}
+
 const DecomposedDesign* Decomposition::find(std::string_view design) const {
   for (const DecomposedDesign& d : designs) {
     if (d.design == design) return &d;
@@ -357,12 +366,7 @@ Decomposition with_extra_parts(const Decomposition& d, std::size_t* added) {
       changed = true;
       ++inserted;
     }
-    if (!changed) continue;
-    std::vector<Box> boxes;
-    for (const DecomposedCage& c : dd.cages) boxes.push_back(c.box);
-    dd.parts_graph = PartsGraph::from_boxes(boxes);
-    for (const DecomposedCage& c : dd.cages) dd.parts_graph.set_part(c.id, c.part);
-    dd.weak_edges = dd.parts_graph.edges_in_no_short_cycle();
+    if (changed) dd.refresh_parts_graph();
   }
   if (inserted > 0) {
     const auto locations = joint_locations(out);

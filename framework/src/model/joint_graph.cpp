@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "rif/graph/disjoint_sets.hpp"
 #include "rif/model/joint_type.hpp"
 
 namespace rif {
@@ -404,21 +405,13 @@ PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId par
         links.push_back({&c, c.half_a.value, c.half_b.value});
 
   // Its components (union-find over slots), each solved as build_joint_graph would.
-  std::vector<std::uint32_t> parent(region.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<std::uint32_t>(i);
-  const auto root_of = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  for (const Link& l : links) {
-    const std::uint32_t ra = root_of(static_cast<std::uint32_t>(slot[l.a])), rb = root_of(static_cast<std::uint32_t>(slot[l.b]));
-    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
-  }
+  DisjointSets sets(region.size());
+  for (const Link& l : links) sets.join(static_cast<std::size_t>(slot[l.a]), static_cast<std::size_t>(slot[l.b]));
   std::vector<std::vector<std::uint32_t>> components;
   std::vector<std::int32_t> component_of(region.size(), -1);
   std::vector<std::uint32_t> slot_in(region.size(), 0);  // region slot -> slot in its component
   for (std::size_t i = 0; i < region.size(); ++i) {
-    const std::uint32_t r = root_of(static_cast<std::uint32_t>(i));
+    const std::size_t r = sets.root(i);
     if (component_of[r] < 0) {
       component_of[r] = static_cast<std::int32_t>(components.size());
       components.emplace_back();
@@ -430,7 +423,7 @@ PoseChangeScore PoseChangeScorer::score(const Decomposition& changed, PartId par
   std::vector<std::vector<SlotConnection>> inside(components.size());
   for (const Link& l : links) {
     const std::uint32_t sa = static_cast<std::uint32_t>(slot[l.a]), sb = static_cast<std::uint32_t>(slot[l.b]);
-    inside[static_cast<std::size_t>(component_of[root_of(sa)])].push_back({l.connection, slot_in[sa], slot_in[sb]});
+    inside[static_cast<std::size_t>(component_of[sets.root(sa)])].push_back({l.connection, slot_in[sa], slot_in[sb]});
   }
 
   PoseChangeScore out = unchanged();

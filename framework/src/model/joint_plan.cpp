@@ -10,6 +10,21 @@
 
 namespace rif {
 
+std::optional<double> PlanSearchStats::figure(std::string_view name) const {
+  for (const auto& [key, value] : figures)
+    if (key == name) return value;
+  return std::nullopt;
+}
+
+void PlanSearchStats::add_to_figure(std::string_view name, double amount) {
+  for (auto& [key, value] : figures)
+    if (key == name) {
+      value += amount;
+      return;
+    }
+  figures.emplace_back(std::string(name), amount);
+}
+
 std::string_view to_string(JointRole role) {
   switch (role) {
     case JointRole::Tenon: return "tenon";

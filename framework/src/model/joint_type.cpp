@@ -88,7 +88,7 @@ std::optional<JointContext> make_joint_context(const Box& a, const Box& b) {
 Length mm_to_units(double mm) { return static_cast<Length>(std::llround(mm * double(kUnitsPerMm))); }
 
 Box pocket_for(const Box& added, const Box& host, Length clearance) {
-  Box p{added.min - Vec3i{clearance, clearance, clearance}, added.max + Vec3i{clearance, clearance, clearance}};
+  Box p = added.grown(clearance);
   for (int ax = 0; ax < 3; ++ax) {
     p.min[ax] = std::max(p.min[ax], host.min[ax]);
     p.max[ax] = std::min(p.max[ax], host.max[ax]);

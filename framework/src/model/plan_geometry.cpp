@@ -83,11 +83,7 @@ PlanGeometryVerdict settle_plan_geometry(JointPlan& plan, const std::vector<Join
       if (!fails_by_disassembly_only(report.designs[di])) continue;
       const DecomposedDesign& dd = plan.decomposition.designs[di];
       std::vector<std::vector<Box>> placed;
-      for (const DecomposedCage& c : dd.cages) {
-        std::vector<Box> world;
-        for (const Box& b : solids.parts.at(c.part.value).solid.boxes) world.push_back(c.pose.apply(b));
-        placed.push_back(std::move(world));
-      }
+      for (const DecomposedCage& c : dd.cages) placed.push_back(transformed(solids.parts.at(c.part.value).solid, c.pose).boxes);
       DisassemblyPlan replanned = plan_disassembly(placed, go.tolerance);
       if (replanned.status != DisassemblyStatus::Disassembled) continue;
       DisassemblyPlan& current = plan.designs[di].disassembly;

@@ -138,16 +138,8 @@ void InterlockingStage::run(Context& ctx) {
     // Part of the stage's time, but geometry rather than joint planning: counted with the
     // strategy's own geometric tests so that the planning time can be told apart.
     const double settle_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count();
-    const auto add_to_figure = [&](std::string_view name, double amount) {
-      for (auto& [figure, value] : plan.stats.figures)
-        if (figure == name) {
-          value += amount;
-          return;
-        }
-      plan.stats.figures.emplace_back(std::string(name), amount);
-    };
-    add_to_figure("geometry_seconds", settle_seconds);
-    add_to_figure("geometry_tests", 1);
+    plan.stats.add_to_figure("geometry_seconds", settle_seconds);
+    plan.stats.add_to_figure("geometry_tests", 1);
     if (v.problem)
       throw NoSolutionError(full_name_ + ": the plan found is valid for the joint model, but its part solids fail the "
                                          "geometric check: " + *v.problem);

@@ -403,8 +403,7 @@ class Runner {
         if (static_cast<int>(chain.size()) >= max_pieces) return;
         const int last = chain.back();
         const Vec3i ls = piece(e, last).box.size();
-        const int k1 = k == 0 ? 1 : 0;
-        const int k2 = k == 2 ? 1 : 2;
+        const auto [k1, k2] = cross_axes(k);
         for (const Touch& t : de.touches(last)) {
           if (t.normal != make_direction(k, 1)) continue;
           const Piece& next = piece(e, t.other);
@@ -435,8 +434,7 @@ class Runner {
           for (int p : st.pieces)
             usable = usable && !problem_.conflict(cls(st.design, p).designs, std::uint64_t{1} << d);
           if (!usable) continue;
-          const int k1 = st.k == 0 ? 1 : 0;
-          const int k2 = st.k == 2 ? 1 : 2;
+          const auto [k1, k2] = cross_axes(st.k);
           Length f1 = 0;
           Length f2 = 0;
           Length sum = 0;
@@ -447,8 +445,7 @@ class Runner {
             sum += ps[st.k];
           }
           for (int ax = 0; ax < 3; ++ax) {
-            const int u = ax == 0 ? 1 : 0;
-            const int v = ax == 2 ? 1 : 2;
+            const auto [u, v] = cross_axes(ax);
             if (sum >= qs[ax] && st.pieces.size() == 1) continue;
             for (int flip = 0; flip < 2; ++flip) {
               Vec3i merged;
@@ -535,8 +532,7 @@ class Runner {
         if (!first) continue;
         const Vec3i qs = qp.box.size();
         for (int ax = 0; ax < 3; ++ax) {
-          const int u = ax == 0 ? 1 : 0;
-          const int v = ax == 2 ? 1 : 2;
+          const auto [u, v] = cross_axes(ax);
           for (int e = 0; e < n_; ++e) {
             if ((mask >> e) & 1u) continue;
             std::vector<Option> options;
@@ -548,8 +544,7 @@ class Runner {
               Option best{p, -1, 0, 0.0, cls(e, p).members.size() == 1};
               for (int k = 0; k < 3; ++k) {
                 if (ps[k] >= qs[ax]) continue;
-                const int k1 = k == 0 ? 1 : 0;
-                const int k2 = k == 2 ? 1 : 2;
+                const auto [k1, k2] = cross_axes(k);
                 const double f =
                     std::max(face_iou(qs[u], qs[v], ps[k1], ps[k2]), face_iou(qs[u], qs[v], ps[k2], ps[k1]));
                 if (f > sigma && f > best.face) {
@@ -625,8 +620,7 @@ class Runner {
         if (qp.extra || qp.origin < 0 || cls(d, q).members.size() != 1) continue;
         const Vec3i qs = qp.box.size();
         for (int ax = 0; ax < 3; ++ax) {
-          const int u = ax == 0 ? 1 : 0;
-          const int v = ax == 2 ? 1 : 2;
+          const auto [u, v] = cross_axes(ax);
           for (int e = 0; e < n_; ++e) {
             if (e == d) continue;
             for (int r : alive(e)) {
@@ -635,8 +629,7 @@ class Runner {
               if (problem_.conflict(rc.designs, std::uint64_t{1} << d)) continue;
               const Vec3i rs = piece(e, r).box.size();
               for (int k = 0; k < 3; ++k) {
-                const int k1 = k == 0 ? 1 : 0;
-                const int k2 = k == 2 ? 1 : 2;
+                const auto [k1, k2] = cross_axes(k);
                 const bool same_section =
                     (rs[k1] == qs[u] && rs[k2] == qs[v]) || (rs[k1] == qs[v] && rs[k2] == qs[u]);
                 if (!same_section || 2 * rs[k] > qs[ax]) continue;

@@ -25,6 +25,9 @@
 
 namespace rif::plugins::decomposers::engine {
 
+/// The two axes across axis `ax` (0, 1, 2), in increasing order: a cage's cross-section there.
+constexpr std::pair<int, int> cross_axes(int ax) { return {ax == 0 ? 1 : 0, ax == 2 ? 1 : 2}; }
+
 /// The tuning of one co-decomposition (the stage's options, resolved).
 struct Params {
   /// Largest relative volume change of a cage (paper: alpha = 0.2).

@@ -323,8 +323,8 @@ Edit propose_edit(const Problem& problem, const DesignState& design, int design_
       all_given = all_given && s == 1;
     }
     if (!involved || !g.coplanar(pieces) || g.coplanar(pieces, &nb, remade)) continue;
-    const bool remade = given_apart && g.flush && all_given;
-    if (params.keep_alignments && g.input && !remade) {
+    const bool contact_remade = given_apart && g.flush && all_given;
+    if (params.keep_alignments && g.input && !contact_remade) {
       edit.fail = FailKind::BreaksAlignment;
       edit.broken_plane = static_cast<int>(gi);
       // The boxes as proposed, for a caller that repairs the alignment (resize_edit).

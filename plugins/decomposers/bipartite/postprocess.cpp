@@ -595,7 +595,6 @@ Decomposition build(const Problem& problem, const RunResult& result) {
     DecomposedDesign dd;
     dd.design = input.designs[d].design;
     dd.input_cages = input.designs[d].cages.size();
-    std::vector<Box> boxes;
     for (std::size_t k = 0; k < f.order[d].size(); ++k) {
       const int p = f.order[d][k];
       const Piece& pc = ds.pieces[static_cast<std::size_t>(p)];
@@ -611,16 +610,13 @@ Decomposition build(const Problem& problem, const RunResult& result) {
       c.resize = pc.extra ? 0.0 : relative_change(pc.box, pc.ref);
       c.moved = pc.moved;
       c.extra = pc.extra;
-      boxes.push_back(pc.box);
       dd.cages.push_back(std::move(c));
     }
     for (int p : s.split_order[d]) {
       const Piece& pc = ds.pieces[static_cast<std::size_t>(p)];
       dd.splits.push_back(CageSplit{label(d, p), pc.split_axis, pc.split_at, label(d, pc.lower), label(d, pc.upper)});
     }
-    dd.parts_graph = PartsGraph::from_boxes(boxes);
-    for (const DecomposedCage& c : dd.cages) dd.parts_graph.set_part(c.id, c.part);
-    dd.weak_edges = dd.parts_graph.edges_in_no_short_cycle();
+    dd.refresh_parts_graph();
     const auto cage_id = [&](int p) {
       const int k = f.cage_of_piece[d][static_cast<std::size_t>(p)];
       return k >= 0 ? CageId(static_cast<CageId::value_type>(k)) : CageId();

@@ -618,6 +618,9 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   const Decomposition with_extra =
       options_.extra_parts ? with_extra_parts(problem->decomposition, &extra_added) : Decomposition{};
   if (extra_added > 0) decompositions.push_back(&with_extra);
+  // Its rank (none: past every rank), by which a problem resumed from an earlier pass, which
+  // made its own copy, is known too.
+  const std::size_t extra_rank = extra_added > 0 ? decompositions.size() - 1 : decompositions.size();
 
   // Takes the plan attempt `a` found on `solved` as the outcome, with the search's figures.
   const auto adopt = [&](Attempt& a, const TreePlanner& planner, const std::shared_ptr<const PlanningProblem>& solved,
@@ -665,7 +668,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       out.stats.backtracks += a.backtracks;
       if (a.status == PlanSearchStatus::Found) {
         adopt(a, planner, current, rank, breaks);
-        if (decompositions[rank] == &with_extra) {
+        if (rank == extra_rank) {
           out.stats.figures.push_back({"extra_parts_inserted", static_cast<double>(extra_added)});
           ctx.info("co_construction: no plan without extra parts; planned with the " + std::to_string(extra_added) +
                    " connectors the co-decomposition proposes inserted (" +
@@ -704,7 +707,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
     }
     if (!out.codes.empty()) break;
     failures += std::string(failures.empty() ? "" : "; ") + (resuming ? "resumed " : "") +
-                (decompositions[rank] == &with_extra ? "the best with its " + std::to_string(extra_added) +
+                (rank == extra_rank ? "the best with its " + std::to_string(extra_added) +
                                                            " proposed connectors inserted"
                                                      : std::string("decomposition ") + std::to_string(rank)) +
                 ": " + last +

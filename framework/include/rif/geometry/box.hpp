@@ -32,6 +32,8 @@ struct Box {
   bool overlaps_by_more_than(const Box& other, Length tolerance) const;
   /// This box grown by `length` (>= 0) on its d side: the space it sweeps moving that far along d.
   Box extended(Direction d, Length length) const;
+  /// This box grown by `length` on every side.
+  Box grown(Length length) const { return {min - Vec3i{length, length, length}, max + Vec3i{length, length, length}}; }
   /// This box moved by t.
   Box translated(const Vec3i& t) const { return {min + t, max + t}; }
   constexpr auto operator<=>(const Box&) const = default;

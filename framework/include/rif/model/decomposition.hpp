@@ -183,6 +183,8 @@ struct DecomposedDesign {
 
   /// The cage with this label, or nullptr.
   const DecomposedCage* find(std::string_view label) const;
+  /// Makes `parts_graph` and `weak_edges` again from the cages as they are.
+  void refresh_parts_graph();
   /// The number of distinct parts the design uses (= cages.size()).
   std::size_t parts_used() const { return cages.size(); }
 };

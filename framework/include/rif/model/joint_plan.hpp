@@ -16,8 +16,10 @@
 /// ```
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -138,6 +140,11 @@ struct PlanSearchStats {
   /// Strategy-specific figures, in the order reported (e.g. the baselines' Table 2 columns:
   /// {"trials", 1e6}, {"non_compatible", ...}).
   std::vector<std::pair<std::string, double>> figures;
+
+  /// The figure called `name` (the first one so called), or nothing.
+  std::optional<double> figure(std::string_view name) const;
+  /// Adds `amount` to the figure called `name`, appending it (as `amount`) when there is none.
+  void add_to_figure(std::string_view name, double amount);
 };
 
 /// The artifact "plan" (see the file comment).

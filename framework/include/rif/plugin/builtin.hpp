@@ -9,4 +9,15 @@ namespace rif::plugins {
 /// Calls every built-in plugin's `register_<kind>_<name>(registry)`, in name order.
 void register_all(Registry& registry);
 
+/// A registry of every built-in plugin, made once per process (for tests and benchmarks, which
+/// need no registry of their own).
+inline const Registry& builtin_registry() {
+  static const Registry registry = [] {
+    Registry r;
+    register_all(r);
+    return r;
+  }();
+  return registry;
+}
+
 }  // namespace rif::plugins

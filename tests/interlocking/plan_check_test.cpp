@@ -119,6 +119,75 @@ TEST(PlanChecker, MayCompleteNeverRulesOutAValidPlan) {
   EXPECT_GT(partials, 0u);
 }
 
+TEST(PlanChecker, MayCompleteExplanationsHoldWhateverElseIsChosen) {
+  // A "no" from may_complete names the connections it rests on. Keep the subgraphs holding
+  // them and redraw every other subgraph (another solution, or unassigned): the verdict must
+  // stay "no". A wrong explanation would let conflict-directed backjumping skip valid plans.
+  std::size_t failures = 0, narrower = 0, variants = 0;
+  for (const std::string& name : test::paper_experiments()) {
+    const test::PlannedExperiment e = test::experiment_problem(name);
+    std::vector<std::size_t> subgraph_of(e.model.half_joints.size(), 0);
+    for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg)
+      for (const HalfJointId h : e.model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    for (const bool stay_put : {false, true}) {
+      for (const std::size_t keys : {1u, 2u, 3u}) {
+        PlanCheckOptions o = keys_at_most(keys);
+        o.keys_stay_put = stay_put;
+        const PlanChecker checker(e.decomposition, e.model, o);
+        std::mt19937_64 rng(23 + keys);
+        std::vector<std::uint32_t> why;
+        for (int trial = 0; trial < 150; ++trial) {
+          std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+          std::vector<bool> assigned(e.model.subgraphs.size(), false);
+          for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg) {
+            const JointSubgraph& sub = e.model.subgraphs[sg];
+            if (sub.solutions.empty() || rng() % 3 == 0) continue;
+            assign_solution(sub, rng() % sub.solutions.size(), codes);
+            assigned[sg] = true;
+          }
+          for (std::size_t di = 0; di < checker.design_count(); ++di) {
+            if (checker.may_complete(di, codes, why)) {
+              ASSERT_TRUE(why.empty());
+              ASSERT_TRUE(checker.may_complete(di, codes));
+              continue;
+            }
+            ASSERT_FALSE(checker.may_complete(di, codes)) << "the two forms must agree";
+            ++failures;
+            std::vector<bool> kept(e.model.subgraphs.size(), false);
+            for (const std::uint32_t ci : why) {
+              ASSERT_LT(ci, e.model.connections[di].size());
+              kept[subgraph_of[e.model.connections[di][ci].half_a.value]] = true;
+            }
+            std::size_t kept_count = 0, assigned_count = 0;
+            for (std::size_t sg = 0; sg < kept.size(); ++sg) {
+              kept_count += kept[sg];
+              assigned_count += assigned[sg];
+            }
+            narrower += kept_count < assigned_count;
+            for (int v = 0; v < 10; ++v) {
+              std::vector<DirectionCode> other = codes;
+              for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg) {
+                const JointSubgraph& sub = e.model.subgraphs[sg];
+                if (kept[sg]) continue;
+                if (sub.solutions.empty() || rng() % 3 == 0) clear_solution(sub, other);
+                else assign_solution(sub, rng() % sub.solutions.size(), other);
+              }
+              ++variants;
+              ASSERT_FALSE(checker.may_complete(di, other))
+                  << name << " design " << di << " keys " << keys << " stay_put " << stay_put << " trial " << trial;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("[plan check] %zu explained failures (%zu narrower than the whole plan), %zu redrawn variants all fail\n",
+              failures, narrower, variants);
+  EXPECT_GT(failures, 1000u);
+  // The explanations must actually leave something out, or backjumping gains nothing.
+  EXPECT_GT(narrower, failures / 4);
+}
+
 TEST(PlanChecker, MayCompleteRulesOutHopelessPartialPlans) {
   // On a design, a partial plan that already gives more than max_keys sure keys is hopeless.
   const test::PlannedExperiment e = test::experiment_problem("step_ladder_chair");

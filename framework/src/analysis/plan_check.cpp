@@ -530,11 +530,42 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
 
 bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode> plan) const {
   const DesignTables& t = tables(design);
-  return t.words == 1 ? may_complete_rows<1>(t, plan) : may_complete_rows<0>(t, plan);
+  return t.words == 1 ? may_complete_rows<1>(t, plan, nullptr) : may_complete_rows<0>(t, plan, nullptr);
+}
+
+bool PlanChecker::may_complete(std::size_t design, std::span<const DirectionCode> plan,
+                               std::vector<std::uint32_t>& why) const {
+  const DesignTables& t = tables(design);
+  why.clear();
+  return t.words == 1 ? may_complete_rows<1>(t, plan, &why) : may_complete_rows<0>(t, plan, &why);
+}
+
+void PlanChecker::explain_held(const DesignTables& t, std::size_t i, std::span<const DirectionCode> plan,
+                               std::vector<std::uint32_t>& why) const {
+  for (DirectionCode d = 0; d < 6; ++d) {
+    // i is held along d by connection k when k leaves i free along another direction only.
+    std::uint32_t assigned = static_cast<std::uint32_t>(-1);
+    bool by_unassigned = false;
+    for (const std::uint32_t ci : t.incident[i]) {
+      const Connection& k = t.connections[ci];
+      // The direction i would move along, seen from k's a end.
+      const DirectionCode along = k.a == i ? d : opposite_code(d);
+      if (plan[k.half_a] < 0 || plan[k.half_b] < 0) {
+        if (!((k.possible >> along) & 1U)) {
+          by_unassigned = true;
+          break;
+        }
+        continue;
+      }
+      if (k.rot_a[plan[k.half_a]] != along && assigned == static_cast<std::uint32_t>(-1)) assigned = ci;
+    }
+    if (!by_unassigned && assigned != static_cast<std::uint32_t>(-1)) why.push_back(assigned);
+  }
 }
 
 template <std::size_t kWords>
-bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan) const {
+bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan,
+                                    std::vector<std::uint32_t>* why) const {
   const std::size_t words = kWords ? kWords : t.words;
   Scratch& s = thread_scratch();
   // Most-blocking and least-blocking rows. With one joint at most per pair of cages both start
@@ -572,8 +603,11 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
       continue;
     }
     const DirectionCode wa = k.rot_a[ca];
-    if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) return false;
-    if (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U)) return false;
+    if ((k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) ||
+        (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U))) {
+      if (why) why->push_back(static_cast<std::uint32_t>(&k - t.connections.data()));
+      return false;
+    }
     if (t.simple) {
       free_along(g, k.a, k.b, wa);
       free_along(lo, k.a, k.b, wa);
@@ -585,6 +619,7 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
   std::size_t keys = 0, maybe_keys = 0, non_keys = 0;
   std::size_t first = t.n;
   std::fill(sure, sure + words, Word{0});
+  std::fill(group, group + words, Word{0});
   for (std::size_t i = 0; i < t.n; ++i) {
     bool movable_lo = false;
     for (int d = 0; d < 6 && !movable_lo; ++d)
@@ -599,16 +634,43 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
     if (!test_bit(decided, i)) continue;
     // A decided cage's rows are final (they hold only its own joints), so it is a key in every
     // completion.
-    if (++keys > options_.max_keys) return false;
-    if (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, words)) return false;
+    set_bit(group, i);  // the sure keys so far, for the explanation
+    const bool too_many = ++keys > options_.max_keys;
+    if (too_many || (options_.keys_stay_put && !meets(g.row(kNegZ, i), all, words))) {
+      // Rests on the joints of the sure keys (all of them for too many keys, i's alone for a
+      // key that can fall).
+      if (why)
+        for (std::size_t c = 0; c < t.n; ++c)
+          if (too_many ? test_bit(group, c) : c == i)
+            for (const std::uint32_t ci : t.incident[c]) why->push_back(ci);
+      return false;
+    }
   }
-  if (maybe_keys == 0 && t.n > 0) return false;
+  if (maybe_keys == 0 && t.n > 0) {
+    if (why)
+      for (std::size_t c = 0; c < t.n; ++c) explain_held(t, c, plan, *why);
+    return false;
+  }
   if (non_keys > 1) {
     // A closed set of the most-blocking graphs stays closed in every completion: if it holds one
     // sure non-key and misses another, every completion has a split with non-keys on both sides.
     for (int d = 0; d < 6; ++d) {
       closure(g, d, first, all, reach, s.stack);
-      if (!contains_all(reach, sure, words)) return false;
+      if (!contains_all(reach, sure, words)) {
+        if (why) {
+          // The joints across the closed set's border (all assigned: an unassigned one blocks
+          // everywhere and would have carried the closure over), and what holds the two
+          // non-keys on either side.
+          for (const Connection& k : t.connections)
+            if (test_bit(reach, k.a) != test_bit(reach, k.b))
+              why->push_back(static_cast<std::uint32_t>(&k - t.connections.data()));
+          std::size_t other = 0;
+          while (other < t.n && !(test_bit(sure, other) && !test_bit(reach, other))) ++other;
+          explain_held(t, first, plan, *why);
+          explain_held(t, other, plan, *why);
+        }
+        return false;
+      }
     }
   }
   // Removal in the least-blocking graphs: stuck there means stuck in every completion. Their
@@ -617,7 +679,13 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
   // so a stuck set takes one closure per direction.
   unite_rows(lo.buffer->data(), lo.buffer->data(), t.swept.data(), 6 * t.n * words);
   std::copy(all, all + words, remaining);
-  return removable(lo, t.transposed, remaining, group, s);
+  if (removable(lo, t.transposed, remaining, group, s)) return true;
+  // `remaining` is the stuck set: stuck on the joints among its parts (and the swept paths).
+  if (why)
+    for (const Connection& k : t.connections)
+      if (test_bit(remaining, k.a) && test_bit(remaining, k.b))
+        why->push_back(static_cast<std::uint32_t>(&k - t.connections.data()));
+  return false;
 }
 
 }  // namespace rif

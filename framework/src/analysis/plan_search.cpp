@@ -74,10 +74,10 @@ namespace {
 
 using Word = std::uint64_t;
 
-// Conflict-directed backjumping (Prosser 1993) over the subgraph order. PlanChecker reads a
-// design only at its connections, so when may_complete (or the leaf check) rejects design k,
-// the only assignments to blame are those of the subgraphs that touch k: the conflict set of
-// that failure. When every solution of the subgraph at depth d has failed, the union of their
+// Conflict-directed backjumping (Prosser 1993) over the subgraph order. When may_complete
+// rejects design k it names the connections its failure rests on, and the assignments to blame
+// are those of the subgraphs holding them: the conflict set of that failure. (The leaf check
+// names none, so a complete plan that fails blames every subgraph touching its design.) When every solution of the subgraph at depth d has failed, the union of their
 // conflict sets (less d) is d's own; if a child's set does not hold d, the child's failure does
 // not depend on d's choice, and every other solution of d would fail the same way below, so the
 // search jumps straight back to the deepest depth in the set. Only subtrees with no valid plan
@@ -100,6 +100,11 @@ struct Search {
   std::size_t words = 1;
   std::vector<Word> blame{};
   std::vector<Word> conflicts{};
+  // Per design, per connection: the depth whose subgraph holds it (kFixed: set by `initial`),
+  // to blame a may_complete failure on the choices its explanation names.
+  static constexpr std::size_t kFixed = static_cast<std::size_t>(-1);
+  std::vector<std::vector<std::size_t>> connection_depth{};
+  std::vector<std::uint32_t> why{};
 
   void prepare_conflicts() {
     words = std::max<std::size_t>(1, (order.size() + 63) / 64);
@@ -107,6 +112,15 @@ struct Search {
     for (std::size_t depth = 0; depth < order.size(); ++depth)
       for (const std::size_t di : touched[order[depth]]) blame[di * words + depth / 64] |= Word{1} << (depth % 64);
     conflicts.assign((order.size() + 1) * words, 0);
+    std::vector<std::size_t> depth_of(model.subgraphs.size(), kFixed);
+    for (std::size_t depth = 0; depth < order.size(); ++depth) depth_of[order[depth]] = depth;
+    std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
+    for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)
+      for (const HalfJointId h : model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    connection_depth.assign(checker.design_count(), {});
+    for (std::size_t di = 0; di < model.connections.size() && di < connection_depth.size(); ++di)
+      for (const DesignConnection& c : model.connections[di])
+        connection_depth[di].push_back(depth_of[subgraph_of[c.half_a.value]]);
   }
   Word* conflict(std::size_t depth) { return conflicts.data() + depth * words; }
   // set |= the depths below `depth` that touch design `di`.
@@ -146,11 +160,19 @@ struct Search {
     return true;
   }
 
-  // The first judged design that `subgraph`'s assignment leaves impossible, or -1.
-  int failing_after(std::size_t subgraph) const {
-    for (const std::size_t di : touched[subgraph])
-      if (!checker.may_complete(di, codes)) return static_cast<int>(di);
-    return -1;
+  // Whether the assignment at `depth` leaves a judged design impossible; if so, `set` gets the
+  // depths below it that the failure rests on: those of the connections may_complete names
+  // (the subgraph of a connection holds both its half joints).
+  bool fails_after(std::size_t depth, Word* set) {
+    for (const std::size_t di : touched[order[depth]]) {
+      if (checker.may_complete(di, codes, why)) continue;
+      for (const std::uint32_t ci : why) {
+        const std::size_t at = connection_depth[di][ci];
+        if (at != kFixed && at < depth) set[at / 64] |= Word{1} << (at % 64);
+      }
+      return true;
+    }
+    return false;
   }
 
   // Judges the complete plan; when it fails, `set` gets the failure's conflict set.
@@ -194,11 +216,7 @@ struct Search {
       }
       ++nodes;
       assign_solution(sub, s, codes);
-      const int failed = failing_after(order[depth]);
-      if (failed >= 0) {
-        blame_design(mine, static_cast<std::size_t>(failed), depth);
-        continue;
-      }
+      if (fails_after(depth, mine)) continue;
       if (dfs(depth + 1)) return true;
       if (out_of_budget) return false;
       Word* below = conflict(depth + 1);

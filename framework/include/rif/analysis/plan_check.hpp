@@ -138,6 +138,15 @@ class PlanChecker {
   /// graphs. True means "maybe". Sound: never false for a plan that has a valid completion.
   bool may_complete(std::size_t design, std::span<const DirectionCode> plan) const;
 
+  /// may_complete with the reason of a "no": on false, `why` holds the connections (indices
+  /// into JointGraphModel::connections[design], perhaps repeated) whose codes the failure rests
+  /// on. Every partial plan that gives their half joints the same codes fails too, whatever it
+  /// gives or leaves unassigned elsewhere (each bound only gains blocking as joints get
+  /// assigned, and the failure is read off a part of the design that only these connections
+  /// touch). A search blames its failure on the choices that set them (conflict-directed
+  /// backjumping, rif/analysis/plan_search.hpp). On true, `why` is left empty.
+  bool may_complete(std::size_t design, std::span<const DirectionCode> plan, std::vector<std::uint32_t>& why) const;
+
   /// The world free direction of cage_a at connection `c` of `design` (index into
   /// JointGraphModel::connections[design]) under `plan`, or kUnassigned when either end is
   /// unassigned or the two ends are not compatible.
@@ -171,7 +180,13 @@ class PlanChecker {
   template <std::size_t kWords>
   PlanVerdict judge_rows(const DesignTables& t, std::span<const DirectionCode> plan, std::vector<CageId>* keys) const;
   template <std::size_t kWords>
-  bool may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan) const;
+  bool may_complete_rows(const DesignTables& t, std::span<const DirectionCode> plan,
+                         std::vector<std::uint32_t>* why) const;
+  // Appends to `why` the connections that keep cage `i` from moving alone in every direction
+  // in the least-blocking graphs: per direction, one connection that blocks it there, one left
+  // unassigned (blocking whatever its subgraph picks) when there is one, so as to blame least.
+  void explain_held(const DesignTables& t, std::size_t i, std::span<const DirectionCode> plan,
+                    std::vector<std::uint32_t>& why) const;
 
   std::vector<DesignTables> designs_;
   std::size_t half_joints_ = 0;

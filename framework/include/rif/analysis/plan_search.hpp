@@ -7,9 +7,11 @@
 /// Variables are the subgraphs; each takes one of its `solutions`. They are tried in an order
 /// that decides whole cages early (a cage's rows are final once all its connections are
 /// assigned), which is what makes the pruning bite. The search backjumps (conflict-directed
-/// backjumping): a design's verdict depends only on the subgraphs that touch it, so when a
-/// subgraph runs out of solutions it returns straight to the deepest subgraph that the designs
-/// which failed below it depend on. It skips only subtrees without a valid plan: the plans it
+/// backjumping): each may_complete failure names the connections it rests on (a stuck set's
+/// inner joints, a closed set's border, the joints of the sure keys), so when a subgraph runs
+/// out of solutions the search returns straight to the deepest subgraph holding one of the
+/// connections blamed below it; a complete plan that fails is blamed on every subgraph that
+/// touches its failing design. It skips only subtrees without a valid plan: the plans it
 /// meets (and shows to `accept`) and the first one it returns are those of plain backtracking
 /// in the same order.
 

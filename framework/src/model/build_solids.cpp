@@ -1107,6 +1107,26 @@ UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<Joi
   return build_part_solids(plan, catalog, o).undesirable;
 }
 
+struct UndesirableEstimator::Facts {
+  PlanFacts facts;
+};
+
+UndesirableEstimator::UndesirableEstimator(const Decomposition& d, const JointGraphModel& model,
+                                           const std::vector<JointCatalogEntry>& catalog,
+                                           std::span<const DirectionCode> codes)
+    : roles_(d, model, catalog), reference_(make_joint_plan(d, model, codes, catalog)),
+      facts_(std::make_unique<Facts>(Facts{facts_of(reference_)})) {}
+
+UndesirableEstimator::~UndesirableEstimator() = default;
+
+double UndesirableEstimator::penalty(std::span<const DirectionCode> codes) {
+  const std::vector<JointRole>& roles = roles_.of(codes);
+  std::vector<char> has_add(roles.size(), 0);
+  for (std::size_t h = 0; h < roles.size(); ++h)
+    has_add[h] = roles[h] == JointRole::Tenon || roles[h] == JointRole::Tail || roles[h] == JointRole::Lap;
+  return report_of(reference_, facts_->facts, has_add, nullptr, nullptr).penalty();
+}
+
 UndesirableReport score_undesirable(const JointPlan& plan) {
   const PlanFacts facts = facts_of(plan);
   std::vector<char> has_add(plan.half_joints.size(), 0);

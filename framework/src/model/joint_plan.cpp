@@ -52,6 +52,66 @@ std::size_t solution_index(const JointSubgraph& sub, std::span<const DirectionCo
 
 }  // namespace
 
+JointRoles::JointRoles(const Decomposition& d, const JointGraphModel& model,
+                       const std::vector<JointCatalogEntry>& catalog)
+    : d_(d), model_(model), catalog_(catalog) {
+  std::size_t flat = 0;
+  for (const auto& list : model.connections) {
+    first_connection_.push_back(flat);
+    flat += list.size();
+  }
+  context_.resize(flat);
+  cache_.resize(flat * catalog.size() * 6);
+  type_of_.assign(model.half_joints.size(), static_cast<std::size_t>(-1));
+}
+
+const JointRoles::Cached& JointRoles::cached(std::size_t flat, std::size_t design, const DesignConnection& c,
+                                             std::size_t type, Direction wa) {
+  Cached& e = cache_[(flat * catalog_.size() + type) * 6 + index(wa)];
+  if (e.done) return e;
+  e.done = true;
+  if (!context_[flat]) {
+    const DecomposedDesign& dd = d_.designs[design];
+    context_[flat] = make_joint_context(dd.cages[c.cage_a.value].box, dd.cages[c.cage_b.value].box);
+  }
+  const std::optional<JointContext>& ctx = *context_[flat];
+  if (!ctx) return e;
+  const std::vector<Direction> free = catalog_[type].type->free_directions(*ctx);
+  e.free = std::find(free.begin(), free.end(), wa) != free.end();
+  if (!e.free) return e;
+  for (const Cutter& cut : catalog_[type].type->cutters(*ctx, wa))
+    if (cut.role != JointRole::Other) e.roles.emplace_back(cut.part, cut.role);
+  return e;
+}
+
+const std::vector<JointRole>& JointRoles::of(std::span<const DirectionCode> codes) {
+  // Types per subgraph: the catalog type the model says fits the chosen solution.
+  for (const JointSubgraph& sub : model_.subgraphs) {
+    const std::size_t s = solution_index(sub, codes);
+    if (s == static_cast<std::size_t>(-1))
+      throw std::invalid_argument("make_joint_plan: the directions of a subgraph are not one of its solutions (Eq. 3)");
+    for (const HalfJointId h : sub.half_joints) type_of_[h.value] = sub.types.empty() ? type_of_[h.value] : sub.types[s];
+  }
+  roles_.assign(model_.half_joints.size(), JointRole::Other);
+  has_role_.assign(model_.half_joints.size(), false);
+  for (std::size_t di = 0; di < d_.designs.size() && di < model_.connections.size(); ++di) {
+    const DecomposedDesign& dd = d_.designs[di];
+    for (std::size_t ci = 0; ci < model_.connections[di].size(); ++ci) {
+      const DesignConnection& c = model_.connections[di][ci];
+      const std::size_t t = type_of_[c.half_a.value];
+      if (t >= catalog_.size() || (has_role_[c.half_a.value] && has_role_[c.half_b.value])) continue;
+      const Direction wa = dd.cages[c.cage_a.value].pose.rotation.apply(kAllDirections[static_cast<std::size_t>(codes[c.half_a.value])]);
+      for (const auto& [part, role] : cached(first_connection_[di] + ci, di, c, t, wa).roles) {
+        const HalfJointId h = part == JointPart::A ? c.half_a : c.half_b;
+        if (has_role_[h.value]) continue;
+        roles_[h.value] = role;
+        has_role_[h.value] = true;
+      }
+    }
+  }
+  return roles_;
+}
+
 JointPlan make_joint_plan(Decomposition d, JointGraphModel model, std::span<const DirectionCode> codes,
                           const std::vector<JointCatalogEntry>& catalog) {
   if (codes.size() != model.half_joints.size())
@@ -64,14 +124,9 @@ JointPlan make_joint_plan(Decomposition d, JointGraphModel model, std::span<cons
   plan.directions.reserve(codes.size());
   for (const DirectionCode c : codes) plan.directions.push_back(kAllDirections[static_cast<std::size_t>(c)]);
 
-  // Types per subgraph: the catalog type the model says fits the chosen solution.
-  std::vector<std::size_t> type_of(codes.size(), static_cast<std::size_t>(-1));
-  for (const JointSubgraph& sub : model.subgraphs) {
-    const std::size_t s = solution_index(sub, codes);
-    if (s == static_cast<std::size_t>(-1))
-      throw std::invalid_argument("make_joint_plan: the directions of a subgraph are not one of its solutions (Eq. 3)");
-    for (const HalfJointId h : sub.half_joints) type_of[h.value] = sub.types.empty() ? type_of[h.value] : sub.types[s];
-  }
+  JointRoles roles(d, model, catalog);
+  const std::vector<JointRole>& role_of = roles.of(codes);
+  const std::vector<std::size_t>& type_of = roles.types();
 
   std::vector<std::size_t> index_on_part(codes.size(), 0);
   for (const HalfJointInfo& info : model.half_joints) {
@@ -84,11 +139,10 @@ JointPlan make_joint_plan(Decomposition d, JointGraphModel model, std::span<cons
     p.free_direction = plan.directions[info.id.value];
     p.type = type_of[info.id.value] < catalog.size() ? catalog[type_of[info.id.value]].name : std::string("joint");
     p.designs = info.designs;
+    p.role = role_of[info.id.value];
     plan.half_joints.push_back(std::move(p));
   }
 
-  // Roles from the type's cutters at the first connection of each half joint.
-  std::vector<bool> has_role(codes.size(), false);
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
     DesignPlan dp;
@@ -109,20 +163,6 @@ JointPlan make_joint_plan(Decomposition d, JointGraphModel model, std::span<cons
                                     " break Eq. 3");
       dp.joints.push_back({c.cage_a, c.cage_b, c.half_a, c.half_b, wa});
       dp.assembly.joints.push_back({c.cage_a.value, c.cage_b.value, wa});
-      const std::size_t t = type_of[c.half_a.value];
-      if (t < catalog.size() && (!has_role[c.half_a.value] || !has_role[c.half_b.value])) {
-        if (const auto ctx = make_joint_context(dd.cages[c.cage_a.value].box, dd.cages[c.cage_b.value].box)) {
-          const auto free = catalog[t].type->free_directions(*ctx);
-          if (std::find(free.begin(), free.end(), wa) != free.end()) {
-            for (const Cutter& cut : catalog[t].type->cutters(*ctx, wa)) {
-              const HalfJointId h = cut.part == JointPart::A ? c.half_a : c.half_b;
-              if (has_role[h.value] || cut.role == JointRole::Other) continue;
-              plan.half_joints[h.value].role = cut.role;
-              has_role[h.value] = true;
-            }
-          }
-        }
-      }
     }
     const BlockingGraphs g = blocking_graphs(dp.assembly);
     const InterlockingReport report = analyze_interlocking(g);

@@ -820,9 +820,8 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   // more keys per design and the undesirable estimate (unused half joints and tenons on outer
   // and floor faces) goes down.
   if (options_.tidy) {
-    const auto penalty_of = [&](std::span<const DirectionCode> codes) {
-      return score_undesirable(make_joint_plan(solved.decomposition, solved.model, codes, solved.catalog)).penalty();
-    };
+    UndesirableEstimator estimator(solved.decomposition, solved.model, solved.catalog, out.codes);
+    const auto penalty_of = [&](std::span<const DirectionCode> codes) { return estimator.penalty(codes); };
     double best = penalty_of(out.codes);
     const double before = best;
     std::size_t changes = 0, tried = 0;

@@ -61,6 +61,8 @@
 /// stated in a warning that says why (the type cannot swap, swapping would not help, swapping
 /// is off).
 
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "rif/model/joint_graph.hpp"
@@ -105,5 +107,28 @@ UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<Joi
 /// material (tenon, tail, lap), so ground_tenons and outer_tenons are estimates; collisions
 /// are not looked for (0).
 UndesirableReport score_undesirable(const JointPlan& plan);
+
+/// The quick estimate's penalty, score_undesirable(make_joint_plan(d, model, codes,
+/// catalog)).penalty(), for many plans of one problem (a planner's tidy pass): where half
+/// joints sit and which instances use them does not depend on the directions and is worked out
+/// once, and the roles come from one JointRoles. Keeps references to its arguments.
+class UndesirableEstimator {
+ public:
+  /// `codes`: any complete plan of the problem.
+  UndesirableEstimator(const Decomposition& d, const JointGraphModel& model,
+                       const std::vector<JointCatalogEntry>& catalog, std::span<const DirectionCode> codes);
+  ~UndesirableEstimator();
+  UndesirableEstimator(const UndesirableEstimator&) = delete;
+  UndesirableEstimator& operator=(const UndesirableEstimator&) = delete;
+
+  /// The penalty of the complete plan `codes`.
+  double penalty(std::span<const DirectionCode> codes);
+
+ private:
+  struct Facts;
+  JointRoles roles_;
+  JointPlan reference_;
+  std::unique_ptr<Facts> facts_;
+};
 
 }  // namespace rif

@@ -27,6 +27,7 @@
 #include "rif/analysis/plan_check.hpp"
 #include "rif/model/decomposition.hpp"
 #include "rif/model/joint_graph.hpp"
+#include "rif/model/joint_type.hpp"
 #include "rif/model/model.hpp"
 
 namespace rif {
@@ -173,6 +174,47 @@ struct JointPlan {
 /// Throws std::invalid_argument when `codes` leaves a half joint unassigned or breaks Eq. 3.
 JointPlan make_joint_plan(Decomposition d, JointGraphModel model, std::span<const DirectionCode> codes,
                           const std::vector<JointCatalogEntry>& catalog);
+
+/// The roles make_joint_plan gives the half joints (PlannedHalfJoint::role) for many plans of
+/// one decomposition and model: a half joint takes its role from the type's cutters at its first
+/// connection (designs, then connections, in order) whose joint the type can make. Joint
+/// contexts and the types' cutters are worked out once per connection, type and direction, so
+/// a planner can weigh thousands of alternatives without building each plan. Keeps references
+/// to its arguments, which must outlive it.
+class JointRoles {
+ public:
+  JointRoles(const Decomposition& d, const JointGraphModel& model, const std::vector<JointCatalogEntry>& catalog);
+
+  /// Per half joint (HalfJointId::value), its role under the complete plan `codes`
+  /// (JointRole::Other where no cutter gives one). The reference stays valid until the next
+  /// call. Throws std::invalid_argument when `codes` picks no solution of some subgraph.
+  const std::vector<JointRole>& of(std::span<const DirectionCode> codes);
+
+  /// Per half joint, the catalog index of its type under `codes` (as set by the last of()),
+  /// or npos for a model built without types.
+  const std::vector<std::size_t>& types() const { return type_of_; }
+
+ private:
+  // What one connection's joint gives, per type and world direction of cage a: the roles of
+  // the cutters (part, role), worked out when first asked for.
+  struct Cached {
+    bool done = false;
+    bool free = false;  // the type can make the joint with that direction
+    std::vector<std::pair<JointPart, JointRole>> roles;
+  };
+  const Cached& cached(std::size_t flat, std::size_t design, const DesignConnection& c, std::size_t type,
+                       Direction wa);
+
+  const Decomposition& d_;
+  const JointGraphModel& model_;
+  const std::vector<JointCatalogEntry>& catalog_;
+  std::vector<std::size_t> first_connection_;  // per design, its first flat connection index
+  std::vector<std::optional<std::optional<JointContext>>> context_;  // per flat connection, once made
+  std::vector<Cached> cache_;  // [flat connection][type][direction]
+  std::vector<std::size_t> type_of_;
+  std::vector<JointRole> roles_;
+  std::vector<bool> has_role_;
+};
 
 /// The analyzer's objections to `plan` (empty when it stands): each design interlocking with
 /// the keys reported, at least one and at most `max_keys` of them, disassembled by straight-line

@@ -455,6 +455,8 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
             "the paper's rule: only choices that make a node an LIG (faster when it works, no proofs)");
     s.field("tree_candidates", &Options::tree_candidates,
             "candidates the tree order may look at before switching to the decisive order (0: no limit)");
+    s.field("key_tree_candidates", &Options::key_tree_candidates,
+            "the same budget for the fewer-keys searches (0: no limit)");
     s.field("fallback_nodes", &Options::fallback_nodes,
             "search nodes of the decisive order before breaking an association instead (0: no limit)");
     s.field("time_budget", &Options::time_budget, "wall-clock budget of the whole planning, seconds").gt(0);
@@ -789,6 +791,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
           Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.key_search_seconds));
       CoConstruction::Options complete = options_;
       complete.strict_lig = false;
+      complete.tree_candidates = options_.key_tree_candidates;
       TreePlanner planner(solved, tighter, complete, key_deadline);
       const Attempt r = tree_then_decisive(planner, solved, tighter, key_deadline, options_.key_search_nodes, gate);
       out.stats.candidates += r.candidates;

@@ -72,8 +72,15 @@ class CoConstruction : public pipeline::InterlockingStage {
     /// feasible ones follow, so the search is complete and an unsuccessful one is a proof.
     bool strict_lig = false;
     /// Candidates the tree order may look at before the search switches to the decisive
-    /// order (still complete) for the rest of the time; 0: no limit.
-    std::size_t tree_candidates = 3000;
+    /// order (still complete) for the rest of the time; 0: no limit. Most searches on the way
+    /// to the first plan end in a proof, which the decisive order with backjumping reaches in
+    /// far fewer nodes; where the tree finds a plan it does so early (within 571 candidates on
+    /// every shipped experiment), so the budget is small.
+    std::size_t tree_candidates = 500;
+    /// The same budget for the fewer-keys searches, larger: the tree order's preference for
+    /// local interlocking groups finds plans with few keys that the decisive order misses
+    /// within key_search_nodes.
+    std::size_t key_tree_candidates = 3000;
     /// Search nodes the decisive order may use after the tree order's budget, before the
     /// planner breaks an association instead (0: no limit, i.e. until a proof or the time).
     /// When every break, decomposition and extra part has been tried and time remains, the

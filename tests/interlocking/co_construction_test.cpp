@@ -134,6 +134,42 @@ TEST(CoConstruction, SearchesOnPastItsNodeBudgetsRatherThanGiveUpWithTimeLeft) {
   EXPECT_EQ(plan.stats.decomposition_rank, 0u);
 }
 
+TEST(CoConstruction, LearnsFromThePartSolidsWhatTheJointModelMisses) {
+  // step_ladder_chair's first plans fail on their solids. Taking the blockings their solids
+  // lose out of the joint model must cost fewer geometric tests than testing plan after plan,
+  // and still give a plan whose solids hold.
+  const std::string cfg = test::source_path("configs/step_ladder_chair.yaml");
+  const auto learned = run(cfg, {"pipeline.plan.options.minimize_keys=false"});
+  const auto plain = run(cfg, {"pipeline.plan.options.minimize_keys=false", "pipeline.plan.options.learn_from_solids=false"});
+  const JointPlan& a = learned.context->get<JointPlan>();
+  const JointPlan& b = plain.context->get<JointPlan>();
+  for (const JointPlan* plan : {&a, &b}) {
+    EXPECT_TRUE(judge_joint_plan(*plan, 3).empty());
+    EXPECT_FALSE(plan_geometry_problem(*plan, test::default_catalog().entries).has_value());
+  }
+  ASSERT_TRUE(a.stats.figure("solid_corrections").has_value());
+  EXPECT_GT(*a.stats.figure("solid_corrections"), 0.0);
+  EXPECT_FALSE(b.stats.figure("solid_corrections").has_value());
+  EXPECT_LT(*a.stats.figure("geometry_rejections"), *b.stats.figure("geometry_rejections"));
+
+  // A design set (not shipped) whose every plan of the uncorrected model fails on its solids
+  // (an unused dovetail socket of bookshelf_2 opens the mortise that holds bookshelf_3's
+  // upright): 3,253 rejections in 60 s before; it plans once the model has learned that.
+  const std::string dir = test::scratch_dir("co-construction-learn");
+  std::string yaml = "name: learn\nseed: 3\nunits: mm\ndesigns:\n";
+  for (const char* d : {"bookshelf_2", "bookshelf_3", "chair", "laundry_box"})
+    yaml += std::string("  - { name: ") + d + ", mesh: " + test::source_path(std::string("configs/designs/") + d + ".obj") +
+            " }\n";
+  yaml += "pipeline:\n  - { id: cages, type: cage_fitters.plane_grid }\n  - { id: decomp, type: decomposers.bipartite }\n"
+          "  - { id: plan, type: interlocking.co_construction }\n  - { id: meshes, type: exporters.meshes }\n";
+  const auto set = run(test::write_file(dir, "learn.yaml", yaml));
+  const JointPlan& plan = set.context->get<JointPlan>();
+  EXPECT_TRUE(judge_joint_plan(plan, 3).empty());
+  EXPECT_FALSE(plan_geometry_problem(plan, test::default_catalog().entries).has_value());
+  EXPECT_GT(plan.stats.figure("solid_corrections").value_or(0.0), 0.0);
+  EXPECT_LT(plan.stats.figure("geometry_rejections").value_or(1e9), 50.0);
+}
+
 TEST(CoConstruction, EveryPaperExperimentInterlocksWithAtMostThreeKeys) {
   for (const std::string& name : test::paper_experiments()) {
     pipeline::RunOptions options;

@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <array>
+
 #include "rif/analysis/assembly_analysis.hpp"
+#include "rif/analysis/blocking_graph.hpp"
 #include "rif/analysis/disassembly.hpp"
 #include "rif/analysis/interlocking.hpp"
 #include "rif/analysis/plan_check.hpp"
@@ -186,6 +189,116 @@ TEST(PlanChecker, MayCompleteExplanationsHoldWhateverElseIsChosen) {
   EXPECT_GT(failures, 1000u);
   // The explanations must actually leave something out, or backjumping gains nothing.
   EXPECT_GT(narrower, failures / 4);
+}
+
+// Random corrections of the joint model (PlanCheckOptions::extra_free): about one connection in
+// four gets one or two extra free directions for some of its directions.
+std::vector<std::vector<std::array<std::uint8_t, 6>>> random_corrections(const JointGraphModel& m, std::mt19937_64& rng) {
+  std::vector<std::vector<std::array<std::uint8_t, 6>>> extra(m.connections.size());
+  for (std::size_t di = 0; di < m.connections.size(); ++di) {
+    extra[di].assign(m.connections[di].size(), {});
+    for (auto& per_direction : extra[di])
+      for (std::uint8_t& mask : per_direction)
+        if (rng() % 4 == 0) mask = static_cast<std::uint8_t>((1U << (rng() % 6)) | (rng() % 2 ? 1U << (rng() % 6) : 0U));
+  }
+  return extra;
+}
+
+TEST(PlanChecker, CorrectionsFreeJointsAsTheGeneralAnalyzerSees) {
+  // With extra free directions, the keys and the interlocking verdict must be those of the
+  // general analyzer on blocking graphs where each joint blocks all but its free directions.
+  std::size_t compared = 0, changed = 0;
+  for (const std::string& name : test::paper_experiments()) {
+    const test::PlannedExperiment e = test::experiment_problem(name);
+    std::mt19937_64 rng(31);
+    PlanCheckOptions o = keys_at_most(64);
+    o.extra_free = random_corrections(e.model, rng);
+    const PlanChecker plain(e.decomposition, e.model, keys_at_most(64));
+    const PlanChecker corrected(e.decomposition, e.model, o);
+    std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+    for (int trial = 0; trial < 200; ++trial) {
+      if (!random_plan(e.model, rng, codes)) break;
+      for (std::size_t di = 0; di < e.decomposition.designs.size(); ++di) {
+        const DesignCheck fast = corrected.check_design(di, codes);
+        if (fast.verdict == PlanVerdict::NonAssemblable || fast.verdict == PlanVerdict::NonCompatible) continue;
+        BlockingGraphs g(e.decomposition.designs[di].cages.size());
+        for (std::size_t ci = 0; ci < e.model.connections[di].size(); ++ci) {
+          const DesignConnection& c = e.model.connections[di][ci];
+          const DirectionCode wa = corrected.joint_direction(di, ci, codes);
+          ASSERT_GE(wa, 0);
+          const std::uint8_t free = static_cast<std::uint8_t>((1U << wa) | o.extra_free[di][ci][static_cast<std::size_t>(wa)]);
+          for (int d = 0; d < 6; ++d)
+            if (!((free >> d) & 1U)) g.add_block(c.cage_a.value, c.cage_b.value, Direction(d));
+        }
+        const InterlockingReport report = analyze_interlocking(g);
+        std::vector<CageId> keys;
+        for (const std::size_t k : report.keys.members()) keys.push_back(CageId(static_cast<CageId::value_type>(k)));
+        ASSERT_EQ(fast.keys, keys) << name << " design " << di << " trial " << trial;
+        ASSERT_EQ(fast.verdict == PlanVerdict::Valid, report.interlocking && !keys.empty()) << name << " design " << di;
+        changed += plain.check_design(di, codes).keys != fast.keys;
+        ++compared;
+      }
+    }
+  }
+  std::printf("[plan check] %zu corrected design plans compared, %zu with other keys than uncorrected\n", compared,
+              changed);
+  EXPECT_GT(compared, 500u);
+  EXPECT_GT(changed, compared / 10);  // the corrections must matter, or this checks nothing
+}
+
+TEST(PlanChecker, MayCompleteWithCorrectionsStaysSoundAndExplained) {
+  // The bounds and explanations of may_complete hold on a corrected model too: partial plans of
+  // valid plans are never ruled out, and a "no" survives redrawing what it does not name.
+  std::size_t partials = 0, failures = 0;
+  for (const std::string& name : test::paper_experiments()) {
+    const test::PlannedExperiment e = test::experiment_problem(name);
+    std::vector<std::size_t> subgraph_of(e.model.half_joints.size(), 0);
+    for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg)
+      for (const HalfJointId h : e.model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    std::mt19937_64 rng(41);
+    PlanCheckOptions o = keys_at_most(3);
+    o.extra_free = random_corrections(e.model, rng);
+    const PlanChecker checker(e.decomposition, e.model, o);
+    std::vector<DirectionCode> codes(e.model.half_joints.size(), kUnassigned);
+    std::vector<std::uint32_t> why;
+    for (int trial = 0; trial < 20000; ++trial) {
+      if (!random_plan(e.model, rng, codes)) break;
+      const bool valid = checker.check(codes) == PlanVerdict::Valid;
+      std::vector<DirectionCode> partial = codes;
+      std::vector<bool> kept_assigned(e.model.subgraphs.size(), true);
+      for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg)
+        if (rng() % 2) {
+          clear_solution(e.model.subgraphs[sg], partial);
+          kept_assigned[sg] = false;
+        }
+      for (std::size_t di = 0; di < checker.design_count(); ++di) {
+        const bool maybe = checker.may_complete(di, partial, why);
+        if (valid) {
+          ASSERT_TRUE(maybe) << name << " design " << di;
+          ++partials;
+          continue;
+        }
+        if (maybe || trial % 10 != 0) continue;
+        ++failures;
+        std::vector<bool> kept(e.model.subgraphs.size(), false);
+        for (const std::uint32_t ci : why) kept[subgraph_of[e.model.connections[di][ci].half_a.value]] = true;
+        for (int v = 0; v < 5; ++v) {
+          std::vector<DirectionCode> other = partial;
+          for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg) {
+            const JointSubgraph& sub = e.model.subgraphs[sg];
+            if (kept[sg]) continue;
+            if (rng() % 3 == 0) clear_solution(sub, other);
+            else assign_solution(sub, rng() % sub.solutions.size(), other);
+          }
+          ASSERT_FALSE(checker.may_complete(di, other)) << name << " design " << di << " trial " << trial;
+        }
+      }
+    }
+  }
+  std::printf("[plan check] corrected model: %zu partial plans of valid plans kept, %zu explained failures hold\n",
+              partials, failures);
+  EXPECT_GT(partials, 0u);
+  EXPECT_GT(failures, 100u);
 }
 
 TEST(PlanChecker, MayCompleteRulesOutHopelessPartialPlans) {

@@ -100,21 +100,22 @@ bool at_most_one(const Word* set, std::size_t words) {
 }
 bool test_bit(const Word* bits, std::size_t b) { return (bits[b >> 6] >> (b & 63)) & 1U; }
 
-// a -> b in every G(d) but d = f (a's free direction), b -> a in every G(d) but -f.
-template <std::size_t kWords>
-void add_joint(RowsOf<kWords>& g, std::size_t a, std::size_t b, DirectionCode f) {
-  for (int d = 0; d < 6; ++d) {
-    if (d != f) set_bit(g.row(d, a), b);
-    if (d != opposite_code(f)) set_bit(g.row(d, b), a);
-  }
-}
-
 // On rows where a and b block each other in every graph (the `joined` table): a becomes free of
 // b along f, and b of a along -f.
 template <std::size_t kWords>
 void free_along(RowsOf<kWords>& g, std::size_t a, std::size_t b, DirectionCode f) {
   clear_bit(g.row(f, a), b);
   clear_bit(g.row(opposite_code(f), b), a);
+}
+
+// add_joint for a joint that leaves a free of b along every direction in `free` (bit mask of
+// world codes) and b of a along their opposites.
+template <std::size_t kWords>
+void add_joint_free(RowsOf<kWords>& g, std::size_t a, std::size_t b, std::uint8_t free) {
+  for (int d = 0; d < 6; ++d) {
+    if (!((free >> d) & 1U)) set_bit(g.row(d, a), b);
+    if (!((free >> opposite_code(static_cast<DirectionCode>(d))) & 1U)) set_bit(g.row(d, b), a);
+  }
 }
 
 template <std::size_t kWords>
@@ -358,6 +359,15 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
             k.possible |= static_cast<std::uint8_t>(1U << k.rot_a[index(solution[t])]);
         }
         k.possible &= k.allowed;
+        k.freed = k.possible;
+        const std::size_t ci = t.connections.size();
+        if (di < options_.extra_free.size() && ci < options_.extra_free[di].size()) {
+          for (int w = 0; w < 6; ++w) {
+            k.extra[w] = static_cast<std::uint8_t>(options_.extra_free[di][ci][static_cast<std::size_t>(w)] & ~(1U << w));
+            if (k.extra[w]) t.corrected = true;
+            if ((k.possible >> w) & 1U) k.freed |= k.extra[w];
+          }
+        }
         t.incident[k.a].push_back(static_cast<std::uint32_t>(t.connections.size()));
         t.incident[k.b].push_back(static_cast<std::uint32_t>(t.connections.size()));
         t.connections.push_back(k);
@@ -377,6 +387,11 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
       }
     }
     t.forbidden.assign(t.n, 0);
+    if (di < options_.extra_free.size() && !options_.extra_free[di].empty() &&
+        options_.extra_free[di].size() != t.connections.size())
+      throw std::invalid_argument("PlanChecker: extra free directions of design " + dd.design + " list " +
+                                  std::to_string(options_.extra_free[di].size()) + " connections, it has " +
+                                  std::to_string(t.connections.size()));
     if (!options_.forbidden.empty() && !options_.forbidden[di].empty()) {
       if (options_.forbidden[di].size() != t.n)
         throw std::invalid_argument("PlanChecker: forbidden directions of design " + dd.design + " list " +
@@ -445,8 +460,10 @@ PlanVerdict PlanChecker::judge_rows(const DesignTables& t, std::span<const Direc
     }
     if (t.simple) {
       free_along(g, k.a, k.b, wa);  // a is free of b along wa only, b of a along -wa only
+      for (DirectionCode e = 0; t.corrected && e < 6; ++e)
+        if ((k.extra[wa] >> e) & 1U) free_along(g, k.a, k.b, e);
     } else {
-      add_joint(g, k.a, k.b, wa);
+      add_joint_free(g, k.a, k.b, static_cast<std::uint8_t>((1U << wa) | k.extra[wa]));
     }
   }
   // Removal rows: swept paths plus joints.
@@ -516,7 +533,7 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
       if (ca < 0 || cb < 0) return out;
       const DirectionCode wa = k.rot_a[ca];
       if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) return out;
-      add_joint(g, i, static_cast<std::size_t>(j), wa);
+      add_joint_free(g, i, static_cast<std::size_t>(j), static_cast<std::uint8_t>((1U << wa) | k.extra[wa]));
     }
   }
   out.complete = true;
@@ -551,13 +568,14 @@ void PlanChecker::explain_held(const DesignTables& t, std::size_t i, std::span<c
       // The direction i would move along, seen from k's a end.
       const DirectionCode along = k.a == i ? d : opposite_code(d);
       if (plan[k.half_a] < 0 || plan[k.half_b] < 0) {
-        if (!((k.possible >> along) & 1U)) {
+        if (!((k.freed >> along) & 1U)) {
           by_unassigned = true;
           break;
         }
         continue;
       }
-      if (k.rot_a[plan[k.half_a]] != along && assigned == static_cast<std::uint32_t>(-1)) assigned = ci;
+      const DirectionCode wa = k.rot_a[plan[k.half_a]];
+      if (wa != along && !((k.extra[wa] >> along) & 1U) && assigned == static_cast<std::uint32_t>(-1)) assigned = ci;
     }
     if (!by_unassigned && assigned != static_cast<std::uint32_t>(-1)) why.push_back(assigned);
   }
@@ -590,13 +608,10 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
       // Whatever its subgraph picks, the joint still blocks every direction it cannot free.
       if (t.simple) {
         for (DirectionCode d = 0; d < 6; ++d)
-          if ((k.possible >> d) & 1U) free_along(lo, k.a, k.b, d);
+          if ((k.freed >> d) & 1U) free_along(lo, k.a, k.b, d);
       } else {
         add_full_block(g, k.a, k.b);
-        for (int d = 0; d < 6; ++d) {
-          if (!((k.possible >> d) & 1U)) set_bit(lo.row(d, k.a), k.b);
-          if (!((k.possible >> opposite_code(static_cast<DirectionCode>(d))) & 1U)) set_bit(lo.row(d, k.b), k.a);
-        }
+        add_joint_free(lo, k.a, k.b, k.freed);
       }
       decided[k.a >> 6] &= ~(Word{1} << (k.a & 63));
       decided[k.b >> 6] &= ~(Word{1} << (k.b & 63));
@@ -611,9 +626,15 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
     if (t.simple) {
       free_along(g, k.a, k.b, wa);
       free_along(lo, k.a, k.b, wa);
+      for (DirectionCode e = 0; t.corrected && e < 6; ++e)
+        if ((k.extra[wa] >> e) & 1U) {
+          free_along(g, k.a, k.b, e);
+          free_along(lo, k.a, k.b, e);
+        }
     } else {
-      add_joint(g, k.a, k.b, wa);
-      add_joint(lo, k.a, k.b, wa);
+      const std::uint8_t free = static_cast<std::uint8_t>((1U << wa) | k.extra[wa]);
+      add_joint_free(g, k.a, k.b, free);
+      add_joint_free(lo, k.a, k.b, free);
     }
   }
   std::size_t keys = 0, maybe_keys = 0, non_keys = 0;

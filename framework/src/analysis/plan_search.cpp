@@ -142,6 +142,7 @@ struct Search {
 
   bool over_budget() {
     if (options.max_nodes && nodes >= options.max_nodes) return true;
+    if (options.stop && (nodes & 63) == 0 && options.stop()) return true;
     // The clock is read every 1024 nodes: cheap, and a node takes microseconds.
     if (options.seconds > 0 && (nodes & 1023) == 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds)

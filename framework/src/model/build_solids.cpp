@@ -806,12 +806,15 @@ void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids,
 // little more than the play of a pocket that meets nothing is a blocking lost (a channel or a
 // cut-back tenon opened the way).
 // Counting stops at `enough` (the caller only needs to know that there are that many).
+// `only` (npos: every design) and `list` (may be null: count only) serve find_lost_blockings.
 std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& solids, Length clearance,
-                           std::size_t enough = std::numeric_limits<std::size_t>::max()) {
+                           std::size_t enough = std::numeric_limits<std::size_t>::max(),
+                           std::size_t only = static_cast<std::size_t>(-1), std::vector<LostBlocking>* list = nullptr) {
   const Decomposition& d = plan.decomposition;
   const Length delta = 2 * clearance + 2;  // micrometres: the play of a pocket, and a little
   std::size_t lost = 0;
   for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size() && lost < enough; ++di) {
+    if (only != static_cast<std::size_t>(-1) && di != only) continue;
     const DecomposedDesign& dd = d.designs[di];
     // Each cage's solid placed once, with its bounds: this runs for every choice
     // build_part_solids weighs.
@@ -851,7 +854,10 @@ std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& s
         const bool held = std::any_of(near.begin(), near.end(), [&](const std::pair<Box, Box>& xy) {
           return xy.first.translated(shift).overlaps_interior(xy.second);
         });
-        if (!held) ++lost;
+        if (!held) {
+          ++lost;
+          if (list) list->push_back({di, static_cast<std::size_t>(&j - plan.designs[di].joints.data()), w});
+        }
       }
     }
   }
@@ -1105,6 +1111,15 @@ UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<Joi
   SolidOptions o = options;
   o.meshes = false;
   return build_part_solids(plan, catalog, o).undesirable;
+}
+
+std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids, std::size_t design) {
+  std::vector<BoxSolid> boxes;
+  boxes.reserve(solids.parts.size());
+  for (const PartSolid& p : solids.parts) boxes.push_back(p.solid);
+  std::vector<LostBlocking> out;
+  lost_blockings(plan, boxes, solids.clearance, std::numeric_limits<std::size_t>::max(), design, &out);
+  return out;
 }
 
 struct UndesirableEstimator::Facts {

@@ -1,6 +1,7 @@
 #include "co_construction.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <chrono>
 #include <map>
@@ -38,16 +39,80 @@ struct GeometryGate {
   std::vector<DirectionCode> held;
   std::size_t rejected_in_search = 0;
   bool capped = false;
+  // Learning from the solids (Options::learn_from_solids): a rejected plan's solids name the
+  // blockings they lose (rif::LostBlocking); each becomes a correction of the joint model, an
+  // extra free direction of that joint when its cage a takes that world direction (keyed by
+  // design, the two cages' boxes and the direction, so that it carries over to other poses and
+  // decompositions of the same cages). A search that learns something stops, and the next one
+  // runs on the corrected model, which no longer counts on that blocking.
+  bool learn = true;
+  std::map<std::array<std::int64_t, 14>, std::uint8_t> corrections;
+  std::size_t version = 0;       // bumped by every new correction
+  bool learned_in_search = false;
 
   void start_search() {
     rejected_in_search = 0;
     capped = false;
+    learned_in_search = false;
+  }
+  static std::array<std::int64_t, 14> key_of(const PlanningProblem& p, std::size_t design, const DesignConnection& c,
+                                             int wa) {
+    const Box& a = p.decomposition.designs[design].cages[c.cage_a.value].box;
+    const Box& b = p.decomposition.designs[design].cages[c.cage_b.value].box;
+    return {static_cast<std::int64_t>(design), a.min[0], a.min[1], a.min[2], a.max[0], a.max[1], a.max[2],
+            b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2], wa};
+  }
+  // Whether the search should end now (it learned a correction, or the cap was reached).
+  std::function<bool()> stop_for() {
+    return [this] { return capped || learned_in_search; };
+  }
+  // `p` with the corrections that apply to its connections in its checker (p itself when none
+  // does). A problem searched this way proves nothing about the uncorrected model.
+  std::shared_ptr<const PlanningProblem> corrected(const std::shared_ptr<const PlanningProblem>& p) const {
+    if (corrections.empty()) return p;
+    std::vector<std::vector<std::array<std::uint8_t, 6>>> extra(p->model.connections.size());
+    bool any = false;
+    for (std::size_t di = 0; di < p->model.connections.size(); ++di) {
+      extra[di].assign(p->model.connections[di].size(), {});
+      for (std::size_t ci = 0; ci < p->model.connections[di].size(); ++ci)
+        for (int wa = 0; wa < 6; ++wa) {
+          const auto it = corrections.find(key_of(*p, di, p->model.connections[di][ci], wa));
+          if (it == corrections.end()) continue;
+          extra[di][ci][static_cast<std::size_t>(wa)] = it->second;
+          any = true;
+        }
+    }
+    if (!any || extra == p->checker->options().extra_free) return p;
+    auto out = std::make_shared<PlanningProblem>(*p);
+    PlanCheckOptions o = p->checker->options();
+    o.extra_free = std::move(extra);
+    out->checker = std::make_shared<PlanChecker>(out->decomposition, out->model, o);
+    const auto it = plain_of.find(p.get());
+    // The entry holds the corrected problem too, so that its address is not reused while listed.
+    plain_of[out.get()] = {out, it != plain_of.end() ? it->second.second : p->checker};
+    return out;
+  }
+  // Per corrected problem, the checker of the uncorrected model: a plan must pass it too, with
+  // the same keys (what result.json will claim, from the uncorrected model, must be what the
+  // corrected model found), before its solids are built.
+  mutable std::map<const PlanningProblem*,
+                   std::pair<std::shared_ptr<const PlanningProblem>, std::shared_ptr<const PlanChecker>>>
+      plain_of;
+  bool plain_agrees(const PlanningProblem& p, std::span<const DirectionCode> codes) const {
+    const auto it = plain_of.find(&p);
+    if (it == plain_of.end()) return true;
+    for (std::size_t di = 0; di < p.checker->design_count(); ++di) {
+      const DesignCheck plain = it->second.second->check_design(di, codes);
+      if (plain.verdict != PlanVerdict::Valid || plain.keys != p.checker->check_design(di, codes).keys) return false;
+    }
+    return true;
   }
   // The acceptance for searches on `p`; empty when the problem has no geometric test.
   std::function<bool(std::span<const DirectionCode>)> accept_for(const PlanningProblem& p) {
     if (!enabled || !p.geometry) return {};
     return [this, &p](std::span<const DirectionCode> codes) {
       if (capped) return false;
+      if (!plain_agrees(p, codes)) return false;
       const Clock::time_point t = Clock::now();
       const PlanGeometryVerdict v = p.geometry_problem(codes);
       seconds += since(t);
@@ -59,12 +124,25 @@ struct GeometryGate {
       ++rejected;
       last_problem = *v.problem;
       if (++rejected_in_search >= limit) capped = true;
+      if (learn) {
+        for (const LostBlocking& l : v.lost) {
+          const DirectionCode wa = p.checker->joint_direction(l.design, l.joint, codes);
+          if (wa < 0 || l.design >= p.model.connections.size() || l.joint >= p.model.connections[l.design].size())
+            continue;
+          std::uint8_t& mask = corrections[key_of(p, l.design, p.model.connections[l.design][l.joint], wa)];
+          const std::uint8_t bit = static_cast<std::uint8_t>(1U << index(l.direction));
+          if (mask & bit) continue;
+          mask |= bit;
+          ++version;
+          learned_in_search = true;
+        }
+      }
       return false;
     };
   }
-  // A search that the cap cut short proved nothing.
+  // A search that the cap or a correction cut short proved nothing.
   void settle(PlanSearchStatus& status) const {
-    if (capped && status == PlanSearchStatus::Exhausted) status = PlanSearchStatus::Budget;
+    if ((capped || learned_in_search) && status == PlanSearchStatus::Exhausted) status = PlanSearchStatus::Budget;
   }
 };
 
@@ -107,7 +185,10 @@ class TreePlanner {
   }
 
   // The last test of every complete plan (GeometryGate); empty: none.
-  void set_accept(std::function<bool(std::span<const DirectionCode>)> accept) { accept_ = std::move(accept); }
+  void set_accept(std::function<bool(std::span<const DirectionCode>)> accept, std::function<bool()> stop = {}) {
+    accept_ = std::move(accept);
+    stop_ = std::move(stop);
+  }
 
   const std::vector<Substructure>& substructures() const { return subs_; }
   const CoConstructionForest& forest() const { return forest_; }
@@ -172,7 +253,8 @@ class TreePlanner {
 
  private:
   bool out_of_time() {
-    if (Clock::now() > deadline_ || (o_.tree_candidates && attempt_ && attempt_->candidates > o_.tree_candidates))
+    if (Clock::now() > deadline_ || (o_.tree_candidates && attempt_ && attempt_->candidates > o_.tree_candidates) ||
+        (stop_ && stop_()))
       budget_hit_ = true;
     return budget_hit_;
   }
@@ -339,6 +421,7 @@ class TreePlanner {
     PlanSearchOptions so;
     so.seconds = std::max(0.0001, std::chrono::duration<double>(deadline_ - Clock::now()).count());
     so.accept = accept_;
+    so.stop = stop_;
     const PlanSearchResult r = exhaustive_plan_search(p_.model, checker_, so, codes_);
     attempt_->candidates += r.nodes;
     if (r.status == PlanSearchStatus::Budget) budget_hit_ = true;
@@ -362,6 +445,7 @@ class TreePlanner {
   Attempt* attempt_ = nullptr;
   bool budget_hit_ = false;
   std::function<bool(std::span<const DirectionCode>)> accept_;
+  std::function<bool()> stop_;
 };
 
 // The tree order, then, past its candidate budget and while time remains, the decisive order
@@ -371,7 +455,7 @@ class TreePlanner {
 Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem, const PlanChecker& checker,
                            Clock::time_point deadline, std::size_t fallback_nodes, GeometryGate& gate) {
   gate.start_search();
-  planner.set_accept(gate.accept_for(problem));
+  planner.set_accept(gate.accept_for(problem), gate.enabled ? gate.stop_for() : std::function<bool()>{});
   Attempt a = planner.run();
   if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) {
     gate.settle(a.status);
@@ -381,6 +465,7 @@ Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem,
   so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
   so.max_nodes = fallback_nodes;
   so.accept = gate.accept_for(problem);
+  if (gate.enabled) so.stop = gate.stop_for();
   const PlanSearchResult r = exhaustive_plan_search(problem.model, checker, so);
   a.candidates += r.nodes;
   a.status = r.status;
@@ -444,6 +529,8 @@ const config::Schema<CoConstruction::Options>& CoConstruction::schema() {
   static const config::Schema<Options> schema = [] {
     config::Schema<Options> s("interlocking.co_construction options");
     pipeline::add_common_fields(s);
+    s.field("learn_from_solids", &Options::learn_from_solids,
+            "take the blockings a rejected plan's part solids lose out of the joint model and search again");
     s.field("geometry_rejections", &Options::geometry_rejections,
             "most plans the geometric check may reject in one search before it counts as out of budget")
         .ge(1);
@@ -572,6 +659,7 @@ std::shared_ptr<const PlanningProblem> best_association_break(
 pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem> problem, pipeline::Context& ctx) const {
   GeometryGate gate;
   gate.limit = options_.geometry_rejections;
+  gate.learn = options_.learn_from_solids;
   // Plans by the joint model alone first (cheap), then one geometric test of the plan found.
   // Most plans pass it; only when it fails is everything planned again with each complete plan
   // tested, which costs a solids build per plan.
@@ -593,6 +681,13 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
   out.stats.figures.push_back({"geometry_tests", static_cast<double>(gate.tested)});
   out.stats.figures.push_back({"geometry_rejections", static_cast<double>(gate.rejected)});
   out.stats.figures.push_back({"geometry_seconds", gate.seconds});
+  if (!gate.corrections.empty()) {
+    std::size_t bits = 0;
+    for (const auto& [key, mask] : gate.corrections) bits += static_cast<std::size_t>(std::popcount(mask));
+    out.stats.figures.push_back({"solid_corrections", static_cast<double>(bits)});
+    ctx.info("co_construction: " + std::to_string(bits) +
+             " blockings the part solids do not give were taken out of the joint model");
+  }
   if (gate.tested > 0)
     ctx.info("co_construction: geometric check: " + std::to_string(gate.rejected) + " of " +
              std::to_string(gate.tested) + " complete plans rejected, " + std::to_string(gate.seconds) + " s");
@@ -642,6 +737,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   };
   std::string failures;
   bool any_budget = false;
+  std::size_t correction_rounds = 0;  // searches started again on a model corrected by the solids
   // The first attempt that ended on a search budget rather than a proof, for the last resort
   // below (with its rank and association breaks).
   std::shared_ptr<const PlanningProblem> first_unfinished;
@@ -663,11 +759,22 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
         current = repair_infeasible(*this, current, rank, options_.max_association_breaks, breaks);
     }
     std::string last;
+    std::size_t applied = static_cast<std::size_t>(-1);  // the gate's correction version in `current`
     for (;;) {
+      if (gate.enabled && gate.learn && applied != gate.version) {
+        current = gate.corrected(current);
+        applied = gate.version;
+      }
       TreePlanner planner(*current, *current->checker, options_, deadline);
       Attempt a = tree_then_decisive(planner, *current, *current->checker, deadline, options_.fallback_nodes, gate);
       out.stats.candidates += a.candidates;
       out.stats.backtracks += a.backtracks;
+      // The solids taught the joint model something: the same poses again, on the corrected
+      // model (not an association break; each round adds a correction, so the rounds end).
+      if (a.status != PlanSearchStatus::Found && gate.learned_in_search && Clock::now() < deadline) {
+        ++correction_rounds;
+        continue;
+      }
       if (a.status == PlanSearchStatus::Found) {
         adopt(a, planner, current, rank, breaks);
         if (rank == extra_rank) {
@@ -696,6 +803,8 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
           first_unfinished_breaks = breaks;
         }
         if (Clock::now() >= deadline) break;
+      } else if (!current->checker->options().extra_free.empty()) {
+        last = "no plan on the joint model as corrected by the part solids (not a proof for the uncorrected model)";
       } else {
         last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
                                    : "proven impossible with these poses";
@@ -705,6 +814,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       auto next = best_association_break(*this, current, rank, a.trouble);
       if (!next) break;
       current = next;
+      applied = static_cast<std::size_t>(-1);
       ++breaks;
     }
     if (!out.codes.empty()) break;
@@ -723,6 +833,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   // up in a fraction of the time allowed (four dissimilar designs sharing almost no part need
   // ~700,000 nodes, 0.3 s, where the budget is 20,000).
   if (out.codes.empty() && first_unfinished && options_.fallback_nodes != 0 && Clock::now() < deadline) {
+    if (gate.enabled && gate.learn) first_unfinished = gate.corrected(first_unfinished);
     TreePlanner planner(*first_unfinished, *first_unfinished->checker, options_, deadline);
     Attempt a = tree_then_decisive(planner, *first_unfinished, *first_unfinished->checker, deadline, 0, gate);
     out.stats.candidates += a.candidates;
@@ -769,8 +880,10 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       out.failure += "; every decomposition tried is proven impossible with at most " +
                      std::to_string(problem->max_keys) + " keys per design under the association breaks tried";
     out.stats.seconds = since(start);
+    if (correction_rounds > 0) out.stats.figures.push_back({"solid_correction_rounds", static_cast<double>(correction_rounds)});
     return out;
   }
+  if (correction_rounds > 0) out.stats.figures.push_back({"solid_correction_rounds", static_cast<double>(correction_rounds)});
 
   // Fewer keys: search each lower bound on the largest key count until one is impossible.
   const PlanningProblem& solved = *out.problem;
@@ -801,7 +914,11 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
         out.stats.key_bound_note = "largest key count " + std::to_string(most) + " (fewer-keys search)";
         continue;
       }
-      if (r.status == PlanSearchStatus::Exhausted) {
+      if (r.status == PlanSearchStatus::Exhausted && !tighter.options().extra_free.empty()) {
+        out.stats.key_bound_note += "; no plan with at most " + std::to_string(most - 1) +
+                                    " keys per design on the joint model as corrected by the part solids (" +
+                                    std::to_string(r.candidates) + " candidates): not a proof for the uncorrected model";
+      } else if (r.status == PlanSearchStatus::Exhausted) {
         out.stats.fewer_keys_impossible = true;
         out.stats.key_bound_note += "; proven minimal: no plan with at most " + std::to_string(most - 1) +
                                     " keys per design on this decomposition and these poses (search exhausted after " +

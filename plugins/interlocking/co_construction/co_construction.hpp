@@ -33,6 +33,15 @@
 /// 7. Tidiness as a preference (`tidy`): other solutions of each subgraph are tried where the
 ///    plan stays valid with no more keys, and kept when rif::score_undesirable's estimate
 ///    (unused half joints and tenons on outer and floor faces) goes down.
+/// 8. Plans judged by their part solids (`geometry_check`): the plan found is tested on its
+///    exact box solids (the check `rif verify` makes); when they fail, everything is planned
+///    again with each complete plan tested. The joint model does not see joint material
+///    outside a part's box, so a rejected plan's solids may lose blockings the model counts on
+///    (rif::LostBlocking). With `learn_from_solids` each one becomes a correction of the model
+///    (PlanCheckOptions::extra_free: that joint, when it takes that direction, also frees that
+///    way) and the search starts again on the corrected model, whose plans must also pass the
+///    uncorrected checker with the same keys before their solids are built. Searches on a
+///    corrected model prove nothing about the uncorrected one and say so.
 
 #include <cstddef>
 #include <string>
@@ -60,6 +69,12 @@ class CoConstruction : public pipeline::InterlockingStage {
     /// Most plans the geometric test may reject in one search before the search counts as
     /// out of budget (each test builds every part's solid).
     std::size_t geometry_rejections = 500;
+    /// Learn from the plans the geometric test rejects: each blocking their part solids lose
+    /// (a joint that the solids leave free along a direction the joint model says it holds)
+    /// is taken out of the joint model for that joint and direction, and the search starts
+    /// again on the corrected model. Searches on a corrected model prove nothing about the
+    /// uncorrected one, and say so.
+    bool learn_from_solids = true;
     /// Longest cycle taken as a substructure (3 or 4; the paper: 4).
     std::size_t max_cycle = 4;
     /// Backward dependency along tree edges: "prefer" (try such choices first), "require"

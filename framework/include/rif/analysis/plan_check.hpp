@@ -30,6 +30,7 @@
 /// if (checker.check(plan) == rif::PlanVerdict::Valid) ...
 /// ```
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -78,6 +79,12 @@ struct PlanCheckOptions {
   std::vector<std::vector<std::uint8_t>> forbidden;
   /// Keys must not be able to move alone along -z (against gravity).
   bool keys_stay_put = false;
+  /// Corrections of the joint model (e.g. learned from part solids that do not block where
+  /// the model says they do): per design, per connection (JointGraphModel::connections order),
+  /// per world direction wa that cage a takes there (index(wa)), a bit mask of further world
+  /// directions along which a is free of b (and b of a the opposite way) when the joint takes
+  /// wa. Empty, or an empty entry for a design, means none.
+  std::vector<std::vector<std::array<std::uint8_t, 6>>> extra_free;
 };
 
 /// One design's result.
@@ -159,6 +166,8 @@ class PlanChecker {
     std::int8_t rot_a[6]{}, rot_b[6]{};  // part-frame code -> world code
     std::uint8_t allowed = 0;            // world directions cage a may take
     std::uint8_t possible = 0;           // world directions of a over its subgraph's solutions
+    std::uint8_t extra[6]{};             // PlanCheckOptions::extra_free, per wa
+    std::uint8_t freed = 0;              // possible, and the extra directions any of them frees
   };
   struct DesignTables {
     std::size_t n = 0;      // cages
@@ -170,6 +179,7 @@ class PlanChecker {
     bool transposed = true;  // swept[-d] is the transpose of swept[d] (always, for boxes)
     std::vector<std::uint64_t> joined;  // [d][cage][word]: every connection partner
     bool simple = true;                 // no two connections join the same two cages
+    bool corrected = false;             // some connection has extra free directions
   };
 
   const DesignTables& tables(std::size_t design) const;

@@ -40,6 +40,9 @@ struct PlanSearchOptions {
   /// plan it rejects counts as invalid and the search goes on, so an exhausted search then
   /// proves that no plan passes both the checker and this test.
   std::function<bool(std::span<const DirectionCode>)> accept;
+  /// Asked every few nodes; true ends the search as out of budget (e.g. when `accept` has
+  /// learned something that calls for a new search). Empty: never.
+  std::function<bool()> stop;
 };
 
 /// How a search ended.

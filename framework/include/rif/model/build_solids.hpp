@@ -108,6 +108,21 @@ UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<Joi
 /// are not looked for (0).
 UndesirableReport score_undesirable(const JointPlan& plan);
 
+/// A blocking the joint model relies on that a plan's solids do not give: at joint `joint`
+/// (index into plan.designs[design].joints) cage a, shifted a little more than a pocket's play
+/// along world direction `direction` (not its free one), meets nothing of cage b (a channel, a
+/// cut-back tenon or another half joint's pocket opened the way).
+struct LostBlocking {
+  std::size_t design = 0;
+  std::size_t joint = 0;
+  Direction direction = Direction::PosX;
+  bool operator==(const LostBlocking&) const = default;
+};
+
+/// Every lost blocking of `plan` with `solids` (build_part_solids of that plan) in design
+/// `design`.
+std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids, std::size_t design);
+
 /// The quick estimate's penalty, score_undesirable(make_joint_plan(d, model, codes,
 /// catalog)).penalty(), for many plans of one problem (a planner's tidy pass): where half
 /// joints sit and which instances use them does not depend on the directions and is worked out

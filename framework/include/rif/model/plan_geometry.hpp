@@ -35,6 +35,9 @@ struct PlanGeometryVerdict {
   std::optional<std::string> problem;
   /// The designs whose disassembly was replaced by one planned on the solids.
   std::vector<std::string> replanned;
+  /// With a problem: the blockings the solids lose in the failing designs (what a planner can
+  /// learn from, see rif::find_lost_blockings).
+  std::vector<LostBlocking> lost;
 };
 
 /// Builds the exact box solids of `plan` (no meshes; `options.meshes` is ignored) and runs the

@@ -98,6 +98,11 @@ struct GeometryGate {
   mutable std::map<const PlanningProblem*,
                    std::pair<std::shared_ptr<const PlanningProblem>, std::shared_ptr<const PlanChecker>>>
       plain_of;
+  // The checker of the uncorrected model of `p` (p's own when p is not corrected).
+  const PlanChecker& plain_checker(const PlanningProblem& p) const {
+    const auto it = plain_of.find(&p);
+    return it == plain_of.end() ? *p.checker : *it->second.second;
+  }
   bool plain_agrees(const PlanningProblem& p, std::span<const DirectionCode> codes) const {
     const auto it = plain_of.find(&p);
     if (it == plain_of.end()) return true;
@@ -982,7 +987,8 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
              std::to_string(best) + " (" + std::to_string(changes) + " subgraphs changed, " + std::to_string(tried) +
              " candidates)");
   }
-  TreePlanner describer(solved, *solved.checker, options_, deadline);
+  // The LIGs as the uncorrected model sees them: result.json's keys and verdicts are its.
+  TreePlanner describer(solved, gate.plain_checker(solved), options_, deadline);
   out.ligs = describer.describe(out.codes);
   out.stats.seconds = since(start);
   ctx.info("co_construction: " + out.stats.key_bound_note);

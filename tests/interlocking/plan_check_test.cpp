@@ -129,9 +129,7 @@ TEST(PlanChecker, MayCompleteExplanationsHoldWhateverElseIsChosen) {
   std::size_t failures = 0, narrower = 0, variants = 0;
   for (const std::string& name : test::paper_experiments()) {
     const test::PlannedExperiment e = test::experiment_problem(name);
-    std::vector<std::size_t> subgraph_of(e.model.half_joints.size(), 0);
-    for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg)
-      for (const HalfJointId h : e.model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(e.model);
     for (const bool stay_put : {false, true}) {
       for (const std::size_t keys : {1u, 2u, 3u}) {
         PlanCheckOptions o = keys_at_most(keys);
@@ -252,9 +250,7 @@ TEST(PlanChecker, MayCompleteWithCorrectionsStaysSoundAndExplained) {
   std::size_t partials = 0, failures = 0;
   for (const std::string& name : test::paper_experiments()) {
     const test::PlannedExperiment e = test::experiment_problem(name);
-    std::vector<std::size_t> subgraph_of(e.model.half_joints.size(), 0);
-    for (std::size_t sg = 0; sg < e.model.subgraphs.size(); ++sg)
-      for (const HalfJointId h : e.model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(e.model);
     std::mt19937_64 rng(41);
     PlanCheckOptions o = keys_at_most(3);
     o.extra_free = random_corrections(e.model, rng);

@@ -108,8 +108,16 @@ void free_along(RowsOf<kWords>& g, std::size_t a, std::size_t b, DirectionCode f
   clear_bit(g.row(opposite_code(f), b), a);
 }
 
-// add_joint for a joint that leaves a free of b along every direction in `free` (bit mask of
-// world codes) and b of a along their opposites.
+// free_along for every direction in `also` (bit mask of world codes; the corrections of
+// PlanCheckOptions::extra_free, nearly always none).
+template <std::size_t kWords>
+void free_also(RowsOf<kWords>& g, std::size_t a, std::size_t b, std::uint8_t also) {
+  for (; also; also &= static_cast<std::uint8_t>(also - 1))
+    free_along(g, a, b, static_cast<DirectionCode>(std::countr_zero(also)));
+}
+
+// a -> b in every G(d) but those of `free` (bit mask of world codes), b -> a in every G(d)
+// but their opposites: a joint that leaves a free of b along `free`.
 template <std::size_t kWords>
 void add_joint_free(RowsOf<kWords>& g, std::size_t a, std::size_t b, std::uint8_t free) {
   for (int d = 0; d < 6; ++d) {
@@ -364,7 +372,6 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
         if (di < options_.extra_free.size() && ci < options_.extra_free[di].size()) {
           for (int w = 0; w < 6; ++w) {
             k.extra[w] = static_cast<std::uint8_t>(options_.extra_free[di][ci][static_cast<std::size_t>(w)] & ~(1U << w));
-            if (k.extra[w]) t.corrected = true;
             if ((k.possible >> w) & 1U) k.freed |= k.extra[w];
           }
         }
@@ -460,8 +467,7 @@ PlanVerdict PlanChecker::judge_rows(const DesignTables& t, std::span<const Direc
     }
     if (t.simple) {
       free_along(g, k.a, k.b, wa);  // a is free of b along wa only, b of a along -wa only
-      for (DirectionCode e = 0; t.corrected && e < 6; ++e)
-        if ((k.extra[wa] >> e) & 1U) free_along(g, k.a, k.b, e);
+      free_also(g, k.a, k.b, k.extra[wa]);
     } else {
       add_joint_free(g, k.a, k.b, static_cast<std::uint8_t>((1U << wa) | k.extra[wa]));
     }
@@ -607,8 +613,7 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
     if (ca < 0 || cb < 0) {
       // Whatever its subgraph picks, the joint still blocks every direction it cannot free.
       if (t.simple) {
-        for (DirectionCode d = 0; d < 6; ++d)
-          if ((k.freed >> d) & 1U) free_along(lo, k.a, k.b, d);
+        free_also(lo, k.a, k.b, k.freed);
       } else {
         add_full_block(g, k.a, k.b);
         add_joint_free(lo, k.a, k.b, k.freed);
@@ -618,19 +623,16 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
       continue;
     }
     const DirectionCode wa = k.rot_a[ca];
-    if ((k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) ||
-        (((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U))) {
+    const bool incompatible = k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U);
+    const bool unstable = ((t.forbidden[k.a] >> wa) & 1U) || ((t.forbidden[k.b] >> opposite_code(wa)) & 1U);
+    if (incompatible || unstable) {
       if (why) why->push_back(static_cast<std::uint32_t>(&k - t.connections.data()));
       return false;
     }
     if (t.simple) {
-      free_along(g, k.a, k.b, wa);
-      free_along(lo, k.a, k.b, wa);
-      for (DirectionCode e = 0; t.corrected && e < 6; ++e)
-        if ((k.extra[wa] >> e) & 1U) {
-          free_along(g, k.a, k.b, e);
-          free_along(lo, k.a, k.b, e);
-        }
+      const std::uint8_t free = static_cast<std::uint8_t>((1U << wa) | k.extra[wa]);
+      free_also(g, k.a, k.b, free);
+      free_also(lo, k.a, k.b, free);
     } else {
       const std::uint8_t free = static_cast<std::uint8_t>((1U << wa) | k.extra[wa]);
       add_joint_free(g, k.a, k.b, free);

@@ -11,9 +11,7 @@ namespace rif {
 
 std::vector<std::size_t> decisive_subgraph_order(const JointGraphModel& model) {
   const std::size_t g = model.subgraphs.size();
-  std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
-  for (std::size_t s = 0; s < g; ++s)
-    for (const HalfJointId h : model.subgraphs[s].half_joints) subgraph_of[h.value] = s;
+  const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(model);
   // Each (design, cage) needs a set of subgraphs before its rows are final.
   std::vector<std::set<std::size_t>> needs;
   for (std::size_t di = 0; di < model.connections.size(); ++di) {
@@ -56,9 +54,7 @@ std::vector<std::size_t> decisive_subgraph_order(const JointGraphModel& model) {
 }
 
 std::vector<std::vector<std::size_t>> designs_of_subgraphs(const JointGraphModel& model) {
-  std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
-  for (std::size_t s = 0; s < model.subgraphs.size(); ++s)
-    for (const HalfJointId h : model.subgraphs[s].half_joints) subgraph_of[h.value] = s;
+  const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(model);
   std::vector<std::vector<std::size_t>> out(model.subgraphs.size());
   // Designs in increasing order, so a design is already listed when it is the last one added.
   for (std::size_t di = 0; di < model.connections.size(); ++di)
@@ -114,9 +110,7 @@ struct Search {
     conflicts.assign((order.size() + 1) * words, 0);
     std::vector<std::size_t> depth_of(model.subgraphs.size(), kFixed);
     for (std::size_t depth = 0; depth < order.size(); ++depth) depth_of[order[depth]] = depth;
-    std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
-    for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)
-      for (const HalfJointId h : model.subgraphs[sg].half_joints) subgraph_of[h.value] = sg;
+    const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(model);
     connection_depth.assign(checker.design_count(), {});
     for (std::size_t di = 0; di < model.connections.size() && di < connection_depth.size(); ++di)
       for (const DesignConnection& c : model.connections[di])

@@ -806,15 +806,16 @@ void find_collisions(const JointPlan& plan, const std::vector<BoxSolid>& solids,
 // little more than the play of a pocket that meets nothing is a blocking lost (a channel or a
 // cut-back tenon opened the way).
 // Counting stops at `enough` (the caller only needs to know that there are that many).
-// `only` (npos: every design) and `list` (may be null: count only) serve find_lost_blockings.
+// `only` (null: every design; else a flag per design) and `list` (may be null: count only)
+// serve find_lost_blockings.
 std::size_t lost_blockings(const JointPlan& plan, const std::vector<BoxSolid>& solids, Length clearance,
                            std::size_t enough = std::numeric_limits<std::size_t>::max(),
-                           std::size_t only = static_cast<std::size_t>(-1), std::vector<LostBlocking>* list = nullptr) {
+                           const std::vector<bool>* only = nullptr, std::vector<LostBlocking>* list = nullptr) {
   const Decomposition& d = plan.decomposition;
   const Length delta = 2 * clearance + 2;  // micrometres: the play of a pocket, and a little
   std::size_t lost = 0;
   for (std::size_t di = 0; di < d.designs.size() && di < plan.designs.size() && lost < enough; ++di) {
-    if (only != static_cast<std::size_t>(-1) && di != only) continue;
+    if (only && (di >= only->size() || !(*only)[di])) continue;
     const DecomposedDesign& dd = d.designs[di];
     // Each cage's solid placed once, with its bounds: this runs for every choice
     // build_part_solids weighs.
@@ -1113,12 +1114,13 @@ UndesirableReport score_undesirable(const JointPlan& plan, const std::vector<Joi
   return build_part_solids(plan, catalog, o).undesirable;
 }
 
-std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids, std::size_t design) {
+std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids,
+                                              const std::vector<bool>& designs) {
   std::vector<BoxSolid> boxes;
   boxes.reserve(solids.parts.size());
   for (const PartSolid& p : solids.parts) boxes.push_back(p.solid);
   std::vector<LostBlocking> out;
-  lost_blockings(plan, boxes, solids.clearance, std::numeric_limits<std::size_t>::max(), design, &out);
+  lost_blockings(plan, boxes, solids.clearance, std::numeric_limits<std::size_t>::max(), &designs, &out);
   return out;
 }
 
@@ -1138,7 +1140,7 @@ double UndesirableEstimator::penalty(std::span<const DirectionCode> codes) {
   const std::vector<JointRole>& roles = roles_.of(codes);
   std::vector<char> has_add(roles.size(), 0);
   for (std::size_t h = 0; h < roles.size(); ++h)
-    has_add[h] = roles[h] == JointRole::Tenon || roles[h] == JointRole::Tail || roles[h] == JointRole::Lap;
+    has_add[h] = adds_material(roles[h]);
   return report_of(reference_, facts_->facts, has_add, nullptr, nullptr).penalty();
 }
 
@@ -1146,7 +1148,7 @@ UndesirableReport score_undesirable(const JointPlan& plan) {
   const PlanFacts facts = facts_of(plan);
   std::vector<char> has_add(plan.half_joints.size(), 0);
   for (const PlannedHalfJoint& h : plan.half_joints)
-    has_add[h.id.value] = h.role == JointRole::Tenon || h.role == JointRole::Tail || h.role == JointRole::Lap;
+    has_add[h.id.value] = adds_material(h.role);
   return report_of(plan, facts, has_add, nullptr, nullptr);
 }
 

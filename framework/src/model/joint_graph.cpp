@@ -327,6 +327,13 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
   return model;
 }
 
+std::vector<std::size_t> subgraph_of_half_joints(const JointGraphModel& model) {
+  std::vector<std::size_t> out(model.half_joints.size(), 0);
+  for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)
+    for (const HalfJointId h : model.subgraphs[sg].half_joints) out[h.value] = sg;
+  return out;
+}
+
 PoseChangeScorer::PoseChangeScorer(const JointGraphModel& model)
     : model_(model), subgraph_of_(model.half_joints.size(), 0), of_part_(model.parts.size()) {
   for (std::size_t sg = 0; sg < model.subgraphs.size(); ++sg)

@@ -77,8 +77,7 @@ const JointRoles::Cached& JointRoles::cached(std::size_t flat, std::size_t desig
   const std::optional<JointContext>& ctx = *context_[flat];
   if (!ctx) return e;
   const std::vector<Direction> free = catalog_[type].type->free_directions(*ctx);
-  e.free = std::find(free.begin(), free.end(), wa) != free.end();
-  if (!e.free) return e;
+  if (std::find(free.begin(), free.end(), wa) == free.end()) return e;
   for (const Cutter& cut : catalog_[type].type->cutters(*ctx, wa))
     if (cut.role != JointRole::Other) e.roles.emplace_back(cut.part, cut.role);
   return e;

@@ -99,9 +99,9 @@ PlanGeometryVerdict settle_plan_geometry(JointPlan& plan, const std::vector<Join
     }
     if (!changed) {
       verdict.problem = findings(report);
-      for (std::size_t di = 0; di < report.designs.size(); ++di)
-        if (!report.designs[di].ok)
-          for (const LostBlocking& l : find_lost_blockings(plan, solids, di)) verdict.lost.push_back(l);
+      std::vector<bool> failing(report.designs.size());
+      for (std::size_t di = 0; di < report.designs.size(); ++di) failing[di] = !report.designs[di].ok;
+      verdict.lost = find_lost_blockings(plan, solids, failing);
       return verdict;
     }
   }

@@ -11,9 +11,7 @@ namespace rif {
 
 std::vector<Substructure> find_substructures(const Decomposition& d, const JointGraphModel& model,
                                              std::size_t max_length) {
-  std::vector<std::size_t> subgraph_of(model.half_joints.size(), 0);
-  for (std::size_t s = 0; s < model.subgraphs.size(); ++s)
-    for (const HalfJointId h : model.subgraphs[s].half_joints) subgraph_of[h.value] = s;
+  const std::vector<std::size_t> subgraph_of = subgraph_of_half_joints(model);
 
   using Signature = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
   std::map<Signature, std::size_t> by_signature;

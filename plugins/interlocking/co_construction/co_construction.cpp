@@ -87,27 +87,15 @@ struct GeometryGate {
     PlanCheckOptions o = p->checker->options();
     o.extra_free = std::move(extra);
     out->checker = std::make_shared<PlanChecker>(out->decomposition, out->model, o);
-    const auto it = plain_of.find(p.get());
-    // The entry holds the corrected problem too, so that its address is not reused while listed.
-    plain_of[out.get()] = {out, it != plain_of.end() ? it->second.second : p->checker};
+    out->uncorrected = p->uncorrected ? p->uncorrected : p->checker;
     return out;
   }
-  // Per corrected problem, the checker of the uncorrected model: a plan must pass it too, with
-  // the same keys (what result.json will claim, from the uncorrected model, must be what the
-  // corrected model found), before its solids are built.
-  mutable std::map<const PlanningProblem*,
-                   std::pair<std::shared_ptr<const PlanningProblem>, std::shared_ptr<const PlanChecker>>>
-      plain_of;
-  // The checker of the uncorrected model of `p` (p's own when p is not corrected).
-  const PlanChecker& plain_checker(const PlanningProblem& p) const {
-    const auto it = plain_of.find(&p);
-    return it == plain_of.end() ? *p.checker : *it->second.second;
-  }
-  bool plain_agrees(const PlanningProblem& p, std::span<const DirectionCode> codes) const {
-    const auto it = plain_of.find(&p);
-    if (it == plain_of.end()) return true;
+  // A plan of a corrected model must pass the uncorrected checker too, with the same keys
+  // (result.json claims the uncorrected model's), before its solids are built.
+  static bool plain_agrees(const PlanningProblem& p, std::span<const DirectionCode> codes) {
+    if (!p.uncorrected) return true;
     for (std::size_t di = 0; di < p.checker->design_count(); ++di) {
-      const DesignCheck plain = it->second.second->check_design(di, codes);
+      const DesignCheck plain = p.uncorrected->check_design(di, codes);
       if (plain.verdict != PlanVerdict::Valid || plain.keys != p.checker->check_design(di, codes).keys) return false;
     }
     return true;
@@ -131,9 +119,9 @@ struct GeometryGate {
       if (++rejected_in_search >= limit) capped = true;
       if (learn) {
         for (const LostBlocking& l : v.lost) {
+          // The plan's joints are the model's connections, in order.
           const DirectionCode wa = p.checker->joint_direction(l.design, l.joint, codes);
-          if (wa < 0 || l.design >= p.model.connections.size() || l.joint >= p.model.connections[l.design].size())
-            continue;
+          if (wa < 0) continue;
           std::uint8_t& mask = corrections[key_of(p, l.design, p.model.connections[l.design][l.joint], wa)];
           const std::uint8_t bit = static_cast<std::uint8_t>(1U << index(l.direction));
           if (mask & bit) continue;
@@ -460,7 +448,7 @@ class TreePlanner {
 Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem, const PlanChecker& checker,
                            Clock::time_point deadline, std::size_t fallback_nodes, GeometryGate& gate) {
   gate.start_search();
-  planner.set_accept(gate.accept_for(problem), gate.enabled ? gate.stop_for() : std::function<bool()>{});
+  planner.set_accept(gate.accept_for(problem), gate.stop_for());
   Attempt a = planner.run();
   if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) {
     gate.settle(a.status);
@@ -470,7 +458,7 @@ Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem,
   so.seconds = std::max(0.001, std::chrono::duration<double>(deadline - Clock::now()).count());
   so.max_nodes = fallback_nodes;
   so.accept = gate.accept_for(problem);
-  if (gate.enabled) so.stop = gate.stop_for();
+  so.stop = gate.stop_for();
   const PlanSearchResult r = exhaustive_plan_search(problem.model, checker, so);
   a.candidates += r.nodes;
   a.status = r.status;
@@ -766,7 +754,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
     std::string last;
     std::size_t applied = static_cast<std::size_t>(-1);  // the gate's correction version in `current`
     for (;;) {
-      if (gate.enabled && gate.learn && applied != gate.version) {
+      if (applied != gate.version) {
         current = gate.corrected(current);
         applied = gate.version;
       }
@@ -808,7 +796,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
           first_unfinished_breaks = breaks;
         }
         if (Clock::now() >= deadline) break;
-      } else if (!current->checker->options().extra_free.empty()) {
+      } else if (current->uncorrected) {
         last = "no plan on the joint model as corrected by the part solids (not a proof for the uncorrected model)";
       } else {
         last = options_.strict_lig ? "no plan (strict LIGs: not a proof)"
@@ -838,7 +826,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
   // up in a fraction of the time allowed (four dissimilar designs sharing almost no part need
   // ~700,000 nodes, 0.3 s, where the budget is 20,000).
   if (out.codes.empty() && first_unfinished && options_.fallback_nodes != 0 && Clock::now() < deadline) {
-    if (gate.enabled && gate.learn) first_unfinished = gate.corrected(first_unfinished);
+    first_unfinished = gate.corrected(first_unfinished);
     TreePlanner planner(*first_unfinished, *first_unfinished->checker, options_, deadline);
     Attempt a = tree_then_decisive(planner, *first_unfinished, *first_unfinished->checker, deadline, 0, gate);
     out.stats.candidates += a.candidates;
@@ -859,6 +847,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
     }
   }
 
+  if (correction_rounds > 0) out.stats.figures.push_back({"solid_correction_rounds", static_cast<double>(correction_rounds)});
   const auto geometry_note = [&] {
     return std::to_string(gate.rejected) + " of " + std::to_string(gate.tested) +
            " complete plans rejected by the geometric check of their part solids" +
@@ -885,10 +874,8 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       out.failure += "; every decomposition tried is proven impossible with at most " +
                      std::to_string(problem->max_keys) + " keys per design under the association breaks tried";
     out.stats.seconds = since(start);
-    if (correction_rounds > 0) out.stats.figures.push_back({"solid_correction_rounds", static_cast<double>(correction_rounds)});
     return out;
   }
-  if (correction_rounds > 0) out.stats.figures.push_back({"solid_correction_rounds", static_cast<double>(correction_rounds)});
 
   // Fewer keys: search each lower bound on the largest key count until one is impossible.
   const PlanningProblem& solved = *out.problem;
@@ -919,7 +906,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
         out.stats.key_bound_note = "largest key count " + std::to_string(most) + " (fewer-keys search)";
         continue;
       }
-      if (r.status == PlanSearchStatus::Exhausted && !tighter.options().extra_free.empty()) {
+      if (r.status == PlanSearchStatus::Exhausted && solved.uncorrected) {
         out.stats.key_bound_note += "; no plan with at most " + std::to_string(most - 1) +
                                     " keys per design on the joint model as corrected by the part solids (" +
                                     std::to_string(r.candidates) + " candidates): not a proof for the uncorrected model";
@@ -988,7 +975,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
              " candidates)");
   }
   // The LIGs as the uncorrected model sees them: result.json's keys and verdicts are its.
-  TreePlanner describer(solved, gate.plain_checker(solved), options_, deadline);
+  TreePlanner describer(solved, solved.plain_checker(), options_, deadline);
   out.ligs = describer.describe(out.codes);
   out.stats.seconds = since(start);
   ctx.info("co_construction: " + out.stats.key_bound_note);

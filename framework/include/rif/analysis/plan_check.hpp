@@ -179,7 +179,6 @@ class PlanChecker {
     bool transposed = true;  // swept[-d] is the transpose of swept[d] (always, for boxes)
     std::vector<std::uint64_t> joined;  // [d][cage][word]: every connection partner
     bool simple = true;                 // no two connections join the same two cages
-    bool corrected = false;             // some connection has extra free directions
   };
 
   const DesignTables& tables(std::size_t design) const;

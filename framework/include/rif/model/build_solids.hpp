@@ -119,9 +119,10 @@ struct LostBlocking {
   bool operator==(const LostBlocking&) const = default;
 };
 
-/// Every lost blocking of `plan` with `solids` (build_part_solids of that plan) in design
-/// `design`.
-std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids, std::size_t design);
+/// Every lost blocking of `plan` with `solids` (build_part_solids of that plan) in the designs
+/// flagged in `designs` (one flag per design, DesignId order).
+std::vector<LostBlocking> find_lost_blockings(const JointPlan& plan, const PartSolids& solids,
+                                              const std::vector<bool>& designs);
 
 /// The quick estimate's penalty, score_undesirable(make_joint_plan(d, model, codes,
 /// catalog)).penalty(), for many plans of one problem (a planner's tidy pass): where half

@@ -179,6 +179,10 @@ struct JointGraphModel {
   std::size_t connection_count() const { return graph.connection_count(); }
 };
 
+/// Per half joint (indexed by HalfJointId::value), the index in model.subgraphs of the
+/// subgraph holding it (the subgraph of a connection holds both its half joints).
+std::vector<std::size_t> subgraph_of_half_joints(const JointGraphModel& model);
+
 /// Builds the model of `d` (see the file comment). Each part's half joints are its
 /// DecompositionPart::joints, in that order; fill them with rif::joint_locations for a
 /// hand-made decomposition. `joint_type`, when given, restricts each connection's allowed

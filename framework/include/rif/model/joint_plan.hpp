@@ -199,8 +199,7 @@ class JointRoles {
   // the cutters (part, role), worked out when first asked for.
   struct Cached {
     bool done = false;
-    bool free = false;  // the type can make the joint with that direction
-    std::vector<std::pair<JointPart, JointRole>> roles;
+    std::vector<std::pair<JointPart, JointRole>> roles;  // none when the type cannot make the joint
   };
   const Cached& cached(std::size_t flat, std::size_t design, const DesignConnection& c, std::size_t type,
                        Direction wa);
@@ -215,6 +214,11 @@ class JointRoles {
   std::vector<JointRole> roles_;
   std::vector<bool> has_role_;
 };
+
+/// Whether a half joint with this role carries material added to its part (tenon, tail, lap).
+inline bool adds_material(JointRole role) {
+  return role == JointRole::Tenon || role == JointRole::Tail || role == JointRole::Lap;
+}
 
 /// The analyzer's objections to `plan` (empty when it stands): each design interlocking with
 /// the keys reported, at least one and at most `max_keys` of them, disassembled by straight-line

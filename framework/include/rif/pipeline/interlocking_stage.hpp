@@ -75,6 +75,12 @@ struct PlanningProblem {
   JointGraphModel model;
   /// The fast checker, with max_keys and the stability rules.
   std::shared_ptr<const PlanChecker> checker;
+  /// When `checker` carries corrections of the joint model (PlanCheckOptions::extra_free, e.g.
+  /// learned from part solids), the checker of the uncorrected model, whose verdicts and keys
+  /// are what a plan's result.json claims; null otherwise.
+  std::shared_ptr<const PlanChecker> uncorrected;
+  /// The checker of the uncorrected model: `uncorrected`, or `checker` when there is none.
+  const PlanChecker& plain_checker() const { return uncorrected ? *uncorrected : *checker; }
   /// The catalog (types owned by the stage).
   std::vector<JointCatalogEntry> catalog;
   /// The experiment's functional-stability rules.

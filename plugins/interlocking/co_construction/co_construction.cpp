@@ -513,6 +513,17 @@ std::vector<Rotation> flips_of(const PlanningProblem& p, PartId part) {
   return all.empty() ? std::vector<Rotation>{} : std::vector<Rotation>(all.begin() + 1, all.end());
 }
 
+// The figures of every candidate break (design, cage, symmetry), in the order given, on the
+// half-joint model alone (one copy of the decomposition, which score_flip turns in place and
+// back). Scoring them on two threads was tried: the copies and the thread start cost more than
+// the 10-30 candidates of a break take.
+std::vector<ScoredFlip> score_flips(const PoseChangeScorer& scorer, const Decomposition& d,
+                                    std::vector<ScoredFlip> candidates) {
+  Decomposition work = d;
+  for (ScoredFlip& f : candidates) f.score = score_flip(scorer, work, f.design, f.cage, f.symmetry);
+  return candidates;
+}
+
 }  // namespace
 
 CoConstruction::CoConstruction(Options options)
@@ -586,20 +597,17 @@ std::shared_ptr<const PlanningProblem> repair_infeasible(const CoConstruction& s
         }
     }
     // Scored on the half-joint model alone; only the winner becomes a problem.
-    const PoseChangeScorer scorer(p->model);
-    Decomposition work = p->decomposition;
     const auto fewer = [](const PoseChangeScore& x, const PoseChangeScore& y) {
       if (x.infeasible_subgraphs != y.infeasible_subgraphs) return x.infeasible_subgraphs < y.infeasible_subgraphs;
       return x.half_joints < y.half_joints;
     };
+    std::vector<ScoredFlip> flips;
+    for (const auto& [design, cage] : candidates)
+      for (const Rotation& sym : flips_of(*p, p->decomposition.designs[design].cages[cage].part))
+        flips.push_back({design, cage, sym, {}});
     std::optional<ScoredFlip> best;
-    for (const auto& [design, cage] : candidates) {
-      const PartId part = p->decomposition.designs[design].cages[cage].part;
-      for (const Rotation& sym : flips_of(*p, part)) {
-        const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
-        if (!best || fewer(s, best->score)) best = ScoredFlip{design, cage, sym, s};
-      }
-    }
+    for (const ScoredFlip& f : score_flips(PoseChangeScorer(p->model), p->decomposition, std::move(flips)))
+      if (!best || fewer(f.score, best->score)) best = f;
     if (!best || best->score.infeasible_subgraphs >= infeasible_count(p->model)) break;
     p = stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);
     ++breaks;
@@ -627,21 +635,20 @@ std::shared_ptr<const PlanningProblem> best_association_break(
     return x.half_joints < y.half_joints;
   };
   const PoseChangeScorer scorer(p->model);
-  Decomposition work = p->decomposition;
-  std::optional<ScoredFlip> best;
   // Turning the only instance of a part relabels its half joints and changes nothing else:
   // only parts used more than once have an association to break.
   std::vector<std::size_t> instances(p->decomposition.parts.size(), 0);
   for (const DecomposedDesign& dd : p->decomposition.designs)
     for (const DecomposedCage& c : dd.cages) ++instances[c.part.value];
+  std::vector<ScoredFlip> flips;
   for (const auto& [design, cage] : where) {
     const PartId part = p->decomposition.designs[design].cages[cage].part;
     if (instances[part.value] < 2) continue;
-    for (const Rotation& sym : flips_of(*p, part)) {
-      const PoseChangeScore s = score_flip(scorer, work, design, cage, sym);
-      if (!best || better(s, best->score)) best = ScoredFlip{design, cage, sym, s};
-    }
+    for (const Rotation& sym : flips_of(*p, part)) flips.push_back({design, cage, sym, {}});
   }
+  std::optional<ScoredFlip> best;
+  for (const ScoredFlip& f : score_flips(scorer, p->decomposition, std::move(flips)))
+    if (!best || better(f.score, best->score)) best = f;
   // A break that buys nothing is not worth making.
   if (!best || !better(best->score, scorer.unchanged())) return nullptr;
   return stage.make_problem(flip_instance(p->decomposition, best->design, best->cage, best->symmetry), rank);

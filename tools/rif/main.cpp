@@ -1,5 +1,5 @@
 // rif: the command line (DESIGN.md section 5).
-//   rif run CONFIG [-o OUT] [--seed N] [--threads N] [--set key=value ...] [--quiet] [--progress=json]
+//   rif run CONFIG [-o OUT] [--seed N] [--threads N] [--set key=value ...] [--quiet] [--progress=auto|bar|json|none]
 //   rif validate CONFIG
 //   rif analyze FILE [--json] [--max-states N]
 //   rif plugins [--json]
@@ -26,6 +26,7 @@
 #include "rif/io/stats_table.hpp"
 #include "rif/analysis/geometric_check.hpp"
 #include "rif/model/joint_plan.hpp"
+#include "progress_view.hpp"
 #include "verify_command.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
@@ -167,27 +168,13 @@ int cmd_run(const RunFlags& flags) {
   options.threads = flags.threads;
   options.seed = flags.seed;
   options.registry = &registry;
-  const bool json_progress = flags.progress == "json";
-  options.on_warning = [&](std::string_view w) {
-    if (json_progress) std::cerr << nlohmann::json{{"event", "warning"}, {"message", std::string(w)}}.dump() << "\n";
-    else std::cerr << "warning: " << w << "\n";
-  };
-  options.on_info = [&](std::string_view m) {
-    if (!flags.quiet && !json_progress) std::cerr << m << "\n";
-  };
+  rif::cli::ProgressView view(rif::cli::progress_mode(flags.quiet, flags.progress, ::isatty(STDERR_FILENO) != 0),
+                              std::cerr);
+  options.on_warning = [&](std::string_view w) { view.warning(w); };
+  options.on_info = [&](std::string_view m) { view.info(m); };
+  options.on_progress = [&](const rif::pipeline::ProgressUpdate& u) { view.progress(u); };
   rif::pipeline::Context ctx(config, options);
-  const auto observer = [&](const rif::pipeline::StageEvent& e) {
-    const bool started = e.phase == rif::pipeline::StageEvent::Phase::Started;
-    if (json_progress) {
-      nlohmann::json j{{"event", started ? "stage_started" : "stage_finished"}, {"index", e.index}, {"count", e.count},
-                       {"id", e.id}, {"type", e.type}};
-      if (!started) j["seconds"] = e.seconds;
-      std::cerr << j.dump() << "\n";
-    } else if (!flags.quiet && !started) {
-      std::fprintf(stderr, "[%zu/%zu] %s (%s): %.3f s\n", e.index + 1, e.count, e.id.c_str(), e.type.c_str(), e.seconds);
-    }
-  };
-  const auto timings = pipeline.run(ctx, observer);
+  const auto timings = pipeline.run(ctx, [&](const rif::pipeline::StageEvent& e) { view.stage(e); });
 
   nlohmann::json run;
   run["format"] = "rif-run/1";
@@ -218,7 +205,7 @@ int cmd_run(const RunFlags& flags) {
     // The paper's Table 1 for this run, beside the paper's own figures.
     const std::string table = rif::io::stats_markdown(plan, timings, config.name);
     std::ofstream(staging / "stats.md") << table;
-    if (!flags.quiet) std::cerr << table;
+    view.text(table);
     // With the part solids written, the independent geometric check judges the output before
     // it replaces OUT: a plan whose geometry does not hold up is an error, not a result.
     if (meshes) {
@@ -233,7 +220,7 @@ int cmd_run(const RunFlags& flags) {
         std::cerr << rif::to_text(report);
         throw std::logic_error("the geometric verification of the output failed (kept in " + failed.string() + ")");
       }
-      if (!flags.quiet) std::cerr << "rif: geometric verification passed (" << report.designs.size() << " designs)\n";
+      view.info("rif: geometric verification passed (" + std::to_string(report.designs.size()) + " designs)");
     }
   }
 
@@ -241,7 +228,7 @@ int cmd_run(const RunFlags& flags) {
   fs::remove_all(out, ec);
   fs::rename(staging, out);
   cleanup.dir.clear();
-  if (!flags.quiet) std::cerr << "rif: wrote " << out.string() << "\n";
+  view.info("rif: wrote " + out.string());
   return kExitDone;
 }
 
@@ -260,7 +247,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", run_flags.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
   run->add_option("--set", run_flags.overrides, "override a config value: key.path=value")->take_all();
   run->add_flag("--quiet", run_flags.quiet, "print nothing but errors");
-  run->add_option("--progress", run_flags.progress, "progress events as JSON lines on stderr")->check(CLI::IsMember({"json"}));
+  run->add_option("--progress", run_flags.progress,
+                  "auto (a bar on a terminal), bar, json (JSON lines on stderr) or none")
+      ->check(CLI::IsMember({"auto", "bar", "json", "none"}));
 
   std::string validate_config;
   std::vector<std::string> validate_overrides;

@@ -89,6 +89,7 @@ struct Search {
   std::vector<DirectionCode> codes;
   std::chrono::steady_clock::time_point start;
   std::size_t nodes = 0;
+  std::size_t reported = 0;  // nodes told to options.on_nodes
   bool out_of_budget = false;
   // Bit sets over depths, `words` words each: per design, the depths whose subgraph touches it
   // (a failure of that design can be blamed on them only); per depth, the conflict set left by
@@ -137,6 +138,10 @@ struct Search {
   bool over_budget() {
     if (options.max_nodes && nodes >= options.max_nodes) return true;
     if (options.stop && (nodes & 63) == 0 && options.stop()) return true;
+    if (options.on_nodes && nodes - reported >= 1024) {
+      options.on_nodes(nodes - reported);
+      reported = nodes;
+    }
     // The clock is read every 1024 nodes: cheap, and a node takes microseconds.
     if (options.seconds > 0 && (nodes & 1023) == 0 &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.seconds)
@@ -258,6 +263,7 @@ PlanSearchResult exhaustive_plan_search(const JointGraphModel& model, const Plan
   PlanSearchResult r;
   const bool found = s.feasible() && s.dfs(0);
   r.nodes = s.nodes;
+  if (options.on_nodes && s.nodes > s.reported) options.on_nodes(s.nodes - s.reported);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s.start).count();
   if (found) {
     r.status = PlanSearchStatus::Found;

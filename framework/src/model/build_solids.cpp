@@ -1079,6 +1079,7 @@ PartSolids build_part_solids(const JointPlan& plan, const std::vector<JointCatal
     const Box base{{0, 0, 0}, p.size};
     s.solid = make_box_solid(base, adds, removes);
     if (options.meshes) s.mesh = box_with_cutters(base, adds, removes, &mesh_reports[i]);
+    if (options.on_part_built) options.on_part_built();
   };
   if (options.threads > 1 && d.parts.size() > 1) {
     tbb::task_arena arena(options.threads);

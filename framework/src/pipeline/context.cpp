@@ -76,6 +76,10 @@ void Context::info(std::string_view message) const {
   if (options_.on_info) options_.on_info(message);
 }
 
+Progress Context::progress(std::string task, std::optional<std::size_t> total) const {
+  return Progress(options_.on_progress, stage_, std::move(task), total);
+}
+
 void Context::throw_missing(const std::type_info& type) {
   throw std::logic_error("pipeline context has no artifact of type " + type_name(type) +
                          " (no earlier stage put one)");

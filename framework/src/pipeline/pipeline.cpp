@@ -122,7 +122,9 @@ std::vector<StageTiming> Pipeline::run(Context& ctx, const StageObserver& observ
     Entry& e = stages_[i];
     if (observer) observer(StageEvent{StageEvent::Phase::Started, i, stages_.size(), e.spec.id, e.spec.type, 0.0});
     const auto start = std::chrono::steady_clock::now();
+    ctx.set_stage(e.spec.id);
     e.stage->run(ctx);
+    ctx.set_stage("");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     timings.push_back(StageTiming{e.spec.id, e.spec.type, seconds});
     if (observer) observer(StageEvent{StageEvent::Phase::Finished, i, stages_.size(), e.spec.id, e.spec.type, seconds});
@@ -140,7 +142,9 @@ ExperimentRun run_experiment(const std::string& config_path, const std::vector<s
   Pipeline& p = prepared.pipeline;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto start = std::chrono::steady_clock::now();
+    out.context->set_stage(p.spec(i).id);
     p.stage(i).run(*out.context);
+    out.context->set_stage("");
     out.timings.push_back(StageTiming{p.spec(i).id, p.spec(i).type,
                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()});
     if (!stop_after.empty() && p.spec(i).id == stop_after) break;

@@ -183,13 +183,16 @@ void BipartiteDecomposer::validate(const pipeline::ValidationContext& check) con
 
 Decomposition decompose(const CageSet& cages, const SemanticsSet& semantics,
                         const BipartiteDecomposer::Options& options, std::uint64_t seed, int threads,
-                        std::vector<std::string>* warnings) {
+                        std::vector<std::string>* warnings, const std::function<void()>& on_run_done) {
   const auto start = std::chrono::steady_clock::now();
   const engine::Problem problem(cages, semantics, to_params(options, cages));
   const std::size_t runs = std::max<std::size_t>(1, options.runs);
 
   std::vector<engine::RunResult> results(runs);
-  parallel(runs, threads, [&](std::size_t r) { results[r] = engine::run(problem, seed, r); });
+  parallel(runs, threads, [&](std::size_t r) {
+    results[r] = engine::run(problem, seed, r);
+    if (on_run_done) on_run_done();
+  });
 
   // The best first. Equal objectives (up to rounding) go to the geometrically more consistent
   // run, then to the lower run index, so the choice never depends on timing.
@@ -250,8 +253,9 @@ Decomposition decompose(const CageSet& cages, const SemanticsSet& semantics,
 }
 
 Decomposition decompose(const CageSet& cages, const BipartiteDecomposer::Options& options, std::uint64_t seed,
-                        int threads, std::vector<std::string>* warnings) {
-  return decompose(cages, compute_semantics(cages, semantics_options(options)), options, seed, threads, warnings);
+                        int threads, std::vector<std::string>* warnings, const std::function<void()>& on_run_done) {
+  return decompose(cages, compute_semantics(cages, semantics_options(options)), options, seed, threads, warnings,
+                   on_run_done);
 }
 
 void BipartiteDecomposer::run(pipeline::Context& ctx) {
@@ -261,9 +265,12 @@ void BipartiteDecomposer::run(pipeline::Context& ctx) {
   std::mt19937_64 rng = ctx.rng("decomposers.bipartite");
   const std::uint64_t seed = rng();
   std::vector<std::string> warnings;
+  pipeline::Progress runs = ctx.progress("runs", options_.runs);
+  const auto run_done = [&runs] { runs.advance(); };
   Decomposition d = ctx.has<SemanticsSet>()
-                        ? decompose(cages, ctx.get<SemanticsSet>(), options_, seed, ctx.threads(), &warnings)
-                        : decompose(cages, options_, seed, ctx.threads(), &warnings);
+                        ? decompose(cages, ctx.get<SemanticsSet>(), options_, seed, ctx.threads(), &warnings, run_done)
+                        : decompose(cages, options_, seed, ctx.threads(), &warnings, run_done);
+  runs.finish();
   for (std::string& w : warnings) ctx.warn(std::move(w));
   std::size_t matched = 0;
   for (const DecomposedDesign& design : d.designs) matched += design.cages.size();

@@ -63,6 +63,7 @@
 /// same time) never share a part.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -177,16 +178,19 @@ class BipartiteDecomposer : public pipeline::Stage {
 /// The whole co-decomposition without a pipeline (what the stage runs; for tests and the
 /// benchmark): `runs` randomized runs from `seed` on `threads` worker threads (0: all), the best
 /// `keep` distinct ones post-processed. `semantics` must hold one entry per design of `cages`,
-/// in order. Warnings (unmatched cages of the best result) are appended to `warnings` when given.
+/// in order. Warnings (unmatched cages of the best result) are appended to `warnings` when given;
+/// `on_run_done`, when given, is called (from the worker threads) as each run ends.
 /// The result is the same for any number of threads. Throws std::invalid_argument for a name in
 /// `together` that is not a design of `cages`, and std::logic_error (a bug) when a kept result
 /// fails rif::check_decomposition.
 Decomposition decompose(const CageSet& cages, const SemanticsSet& semantics,
                         const BipartiteDecomposer::Options& options, std::uint64_t seed, int threads,
-                        std::vector<std::string>* warnings = nullptr);
+                        std::vector<std::string>* warnings = nullptr,
+                        const std::function<void()>& on_run_done = {});
 
 /// The same, computing the semantics with the options' semantics_tolerance.
 Decomposition decompose(const CageSet& cages, const BipartiteDecomposer::Options& options, std::uint64_t seed,
-                        int threads, std::vector<std::string>* warnings = nullptr);
+                        int threads, std::vector<std::string>* warnings = nullptr,
+                        const std::function<void()>& on_run_done = {});
 
 }  // namespace rif::plugins::decomposers

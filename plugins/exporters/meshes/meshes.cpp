@@ -82,15 +82,24 @@ void MeshesExporter::run(pipeline::Context& ctx) {
   so.clearance = options_.clearance;
   so.swap_ground_tenons = options_.swap_ground_tenons;
   so.threads = ctx.threads();
+  pipeline::Progress built = ctx.progress("parts built", plan.decomposition.parts.size());
+  so.on_part_built = [&built] { built.advance(); };
   PartSolids solids = build_part_solids(plan, catalog.entries, so);
+  built.finish();
 
   const bool binary = options_.stl == "binary";
   const auto stl = [&](const TriangleMesh& m, const std::string& name) {
     return binary ? io::stl_binary(m, "rif " + name + ", mm") : io::stl_ascii(m, name);
   };
   const fs::path out(ctx.output_dir());
-  for (const PartSolid& p : solids.parts)
+  std::size_t files = solids.parts.size();
+  for (const DecomposedDesign& dd : plan.decomposition.designs)
+    files += (options_.design_parts ? dd.cages.size() : 0) + (options_.assembly ? 2 : 0);
+  pipeline::Progress written = ctx.progress("files written", files);
+  for (const PartSolid& p : solids.parts) {
     io::write_file_atomically((out / "parts" / (instance_stem(p.name) + ".stl")).string(), stl(p.mesh, "part " + p.name));
+    written.advance();
+  }
 
   const Decomposition& d = plan.decomposition;
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
@@ -107,9 +116,11 @@ void MeshesExporter::run(pipeline::Context& ctx) {
                                        : d.part(c.part).name;
       placed.push_back(transformed(solids.parts.at(c.part.value).mesh, c.pose));
       stems.push_back(instance_stem(instance));
-      if (options_.design_parts)
+      if (options_.design_parts) {
         io::write_file_atomically((folder / (stems.back() + ".stl")).string(),
                                   stl(placed.back(), dd.design + " " + instance));
+        written.advance();
+      }
     }
     if (options_.assembly) {
       std::vector<io::ObjObject> objects;
@@ -123,9 +134,11 @@ void MeshesExporter::run(pipeline::Context& ctx) {
       }
       io::write_file_atomically((folder / "assembly.obj").string(), io::obj_text(objects, "assembly.mtl"));
       io::write_file_atomically((folder / "assembly.mtl").string(), io::mtl_text(materials));
+      written.advance(2);
     }
   }
 
+  written.finish();
   for (const std::string& w : solids.warnings) ctx.warn("exporters.meshes: " + w);
   std::size_t triangles = 0;
   for (const PartSolid& p : solids.parts) triangles += p.mesh.triangles.size();

@@ -49,6 +49,9 @@ struct GeometryGate {
   std::map<std::array<std::int64_t, 14>, std::uint8_t> corrections;
   std::size_t version = 0;       // bumped by every new correction
   bool learned_in_search = false;
+  // The run's progress counters (may be null): complete plans judged, nodes of every search.
+  pipeline::Progress* judged = nullptr;
+  pipeline::Progress* nodes = nullptr;
 
   void start_search() {
     rejected_in_search = 0;
@@ -61,6 +64,11 @@ struct GeometryGate {
     const Box& b = p.decomposition.designs[design].cages[c.cage_b.value].box;
     return {static_cast<std::int64_t>(design), a.min[0], a.min[1], a.min[2], a.max[0], a.max[1], a.max[2],
             b.min[0], b.min[1], b.min[2], b.max[0], b.max[1], b.max[2], wa};
+  }
+  // Counts searched nodes (PlanSearchOptions::on_nodes).
+  std::function<void(std::size_t)> node_counter() const {
+    if (!nodes) return {};
+    return [counter = nodes](std::size_t n) { counter->advance(n); };
   }
   // Whether the search should end now (it learned a correction, or the cap was reached).
   std::function<bool()> stop_for() {
@@ -110,6 +118,7 @@ struct GeometryGate {
       const PlanGeometryVerdict v = p.geometry_problem(codes);
       seconds += since(t);
       ++tested;
+      if (judged) judged->advance();
       if (!v.problem) {
         if (v.replanned.empty()) held.assign(codes.begin(), codes.end());
         return true;
@@ -178,9 +187,11 @@ class TreePlanner {
   }
 
   // The last test of every complete plan (GeometryGate); empty: none.
-  void set_accept(std::function<bool(std::span<const DirectionCode>)> accept, std::function<bool()> stop = {}) {
+  void set_accept(std::function<bool(std::span<const DirectionCode>)> accept, std::function<bool()> stop = {},
+                  std::function<void(std::size_t)> on_nodes = {}) {
     accept_ = std::move(accept);
     stop_ = std::move(stop);
+    on_nodes_ = std::move(on_nodes);
   }
 
   const std::vector<Substructure>& substructures() const { return subs_; }
@@ -365,6 +376,7 @@ class TreePlanner {
     const std::vector<std::size_t> recheck = touched_by(free);
     for (std::size_t n = 0;; ++n) {
       ++attempt_->candidates;
+      if (on_nodes_) on_nodes_(1);
       for (std::size_t f = 0; f < free.size(); ++f) assign(free[f], at[f]);
       if (feasible(recheck)) {
         Choice c;
@@ -415,6 +427,7 @@ class TreePlanner {
     so.seconds = std::max(0.0001, std::chrono::duration<double>(deadline_ - Clock::now()).count());
     so.accept = accept_;
     so.stop = stop_;
+    so.on_nodes = on_nodes_;
     const PlanSearchResult r = exhaustive_plan_search(p_.model, checker_, so, codes_);
     attempt_->candidates += r.nodes;
     if (r.status == PlanSearchStatus::Budget) budget_hit_ = true;
@@ -439,6 +452,7 @@ class TreePlanner {
   bool budget_hit_ = false;
   std::function<bool(std::span<const DirectionCode>)> accept_;
   std::function<bool()> stop_;
+  std::function<void(std::size_t)> on_nodes_;
 };
 
 // The tree order, then, past its candidate budget and while time remains, the decisive order
@@ -448,7 +462,7 @@ class TreePlanner {
 Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem, const PlanChecker& checker,
                            Clock::time_point deadline, std::size_t fallback_nodes, GeometryGate& gate) {
   gate.start_search();
-  planner.set_accept(gate.accept_for(problem), gate.stop_for());
+  planner.set_accept(gate.accept_for(problem), gate.stop_for(), gate.node_counter());
   Attempt a = planner.run();
   if (a.status != PlanSearchStatus::Budget || Clock::now() >= deadline) {
     gate.settle(a.status);
@@ -459,6 +473,7 @@ Attempt tree_then_decisive(TreePlanner& planner, const PlanningProblem& problem,
   so.max_nodes = fallback_nodes;
   so.accept = gate.accept_for(problem);
   so.stop = gate.stop_for();
+  so.on_nodes = gate.node_counter();
   const PlanSearchResult r = exhaustive_plan_search(problem.model, checker, so);
   a.candidates += r.nodes;
   a.status = r.status;
@@ -660,6 +675,10 @@ pipeline::PlanOutcome CoConstruction::plan(std::shared_ptr<const PlanningProblem
   GeometryGate gate;
   gate.limit = options_.geometry_rejections;
   gate.learn = options_.learn_from_solids;
+  pipeline::Progress nodes = ctx.progress("search nodes");
+  pipeline::Progress judged = ctx.progress("plans judged");
+  gate.nodes = &nodes;
+  gate.judged = &judged;
   // Plans by the joint model alone first (cheap), then one geometric test of the plan found.
   // Most plans pass it; only when it fails is everything planned again with each complete plan
   // tested, which costs a solids build per plan.
@@ -870,6 +889,7 @@ pipeline::PlanOutcome CoConstruction::plan_pass(std::shared_ptr<const PlanningPr
       so.max_nodes = options_.key_search_nodes;
       so.seconds = options_.key_search_seconds;
       so.designs = {di};
+      so.on_nodes = gate.node_counter();
       const PlanSearchResult r = exhaustive_plan_search(problem->model, *problem->checker, so);
       if (r.status == PlanSearchStatus::Exhausted)
         alone += (alone.empty() ? "" : ", ") + problem->decomposition.designs[di].design;

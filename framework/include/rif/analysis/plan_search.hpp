@@ -43,6 +43,9 @@ struct PlanSearchOptions {
   /// Asked every few nodes; true ends the search as out of budget (e.g. when `accept` has
   /// learned something that calls for a new search). Empty: never.
   std::function<bool()> stop;
+  /// Told of the nodes as they are searched, with how many more there are since the last call
+  /// (about every 1024 nodes, and the rest at the end), for a progress counter. Empty: never.
+  std::function<void(std::size_t)> on_nodes = nullptr;
 };
 
 /// How a search ended.

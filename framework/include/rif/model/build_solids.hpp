@@ -61,6 +61,7 @@
 /// stated in a warning that says why (the type cannot swap, swapping would not help, swapping
 /// is off).
 
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -85,6 +86,9 @@ struct SolidOptions {
   bool check_collisions = true;
   /// Worker threads for the meshes (1: on the calling thread).
   int threads = 1;
+  /// Called (from the worker threads) as each part's solid is done, e.g. for a progress
+  /// counter; may be empty.
+  std::function<void()> on_part_built = nullptr;
 };
 
 /// The solids of every common part of `plan` (see the file comment). `catalog` must hold the

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "rif/config/experiment.hpp"
+#include "rif/pipeline/progress.hpp"
 
 namespace rif {
 class Registry;
@@ -40,6 +41,8 @@ struct RunOptions {
   std::function<void(std::string_view)> on_warning;
   /// Called with each progress/info message a stage reports; may be empty (e.g. `--quiet`).
   std::function<void(std::string_view)> on_info;
+  /// Receives the stages' progress counters (Context::progress); may be empty.
+  ProgressCallback on_progress;
 };
 
 /// What the stages of one run share. Artifacts are keyed by their C++ type: there is one
@@ -116,6 +119,13 @@ class Context {
   const std::vector<std::string>& warnings() const { return warnings_; }
   /// Reports a progress or info message through RunOptions::on_info (dropped when it is empty).
   void info(std::string_view message) const;
+  /// A counter of the running stage's work, `task` saying what is counted ("runs"), reporting
+  /// to RunOptions::on_progress (see rif/pipeline/progress.hpp).
+  Progress progress(std::string task, std::optional<std::size_t> total = {}) const;
+  /// The id of the stage being run (set by the pipeline before each stage; empty outside one).
+  const std::string& stage() const { return stage_; }
+  /// Sets stage(): called by Pipeline::run and run_experiment.
+  void set_stage(std::string id) { stage_ = std::move(id); }
 
  private:
   [[noreturn]] static void throw_missing(const std::type_info& type);
@@ -126,6 +136,7 @@ class Context {
   int threads_;
   std::unordered_map<std::type_index, std::shared_ptr<const void>> artifacts_;
   std::vector<std::string> warnings_;
+  std::string stage_;
   mutable std::mutex mutex_;
 };
 

@@ -41,6 +41,7 @@ find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
 
 include(cmake/RifPlugins.cmake)
 

@@ -16,5 +16,11 @@ pipeline:
   - { id: meshes, type: exporters.meshes }
   - { id: cutlist, type: exporters.cutlist }
   - { id: instructions, type: exporters.instructions }
+  # Pictures of each design, a glTF file per design, the parts laid out for a 3D printer, and the
+  # browser viewer (after the cut list, whose rows it shows).
+  - { id: pictures, type: exporters.pictures }
+  - { id: gltf, type: exporters.gltf }
+  - { id: print, type: exporters.3mf }
+  - { id: viewer, type: exporters.viewer }
   - { id: export_cages, type: exporters.cages }
   - { id: report, type: exporters.decomposition }

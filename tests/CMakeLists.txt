@@ -30,3 +30,19 @@ foreach(dir IN LISTS test_dirs)
     DISCOVERY_TIMEOUT 60)
   add_dependencies(rif_${name}_tests rif)
 endforeach()
+
+# The exporter tests read the files back with the formats' own libraries (tinygltf, lib3mf).
+if(TARGET rif_export_tests)
+  find_package(TinyGLTF CONFIG REQUIRED)
+  target_link_libraries(rif_export_tests PRIVATE TinyGLTF::TinyGLTF ${LIB3MF_LIBRARY})
+  target_include_directories(rif_export_tests SYSTEM PRIVATE ${LIB3MF_INCLUDE_DIR})
+endif()
+
+add_subdirectory(browser)
+
+# `rif view --serve` is checked with cpp-httplib's client.
+if(TARGET rif_cli_tests)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(TEST_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  target_link_libraries(rif_cli_tests PRIVATE PkgConfig::TEST_HTTPLIB)
+endif()

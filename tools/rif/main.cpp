@@ -4,6 +4,7 @@
 //   rif analyze FILE [--json] [--max-states N]
 //   rif plugins [--json]
 //   rif verify OUT [--json] [--clearance MM]
+//   rif view OUT [--serve] [--port N]
 // Exit codes: 0 done, 1 no solution under the constraints, 2 bad input or config, 3 internal error.
 
 #include <CLI/CLI.hpp>
@@ -28,6 +29,7 @@
 #include "rif/model/joint_plan.hpp"
 #include "progress_view.hpp"
 #include "verify_command.hpp"
+#include "view_command.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
 #include "rif/plugin/registry.hpp"
@@ -204,7 +206,7 @@ int cmd_run(const RunFlags& flags) {
     rif::io::write_result_json((staging / "result.json").string(), plan, info);
     // The paper's Table 1 for this run, beside the paper's own figures.
     const std::string table = rif::io::stats_markdown(plan, timings, config.name);
-    std::ofstream(staging / "stats.md") << table;
+    std::ofstream(staging / "stats.md") << table << rif::io::pictures_markdown(plan, staging.string());
     view.text(table);
     // With the part solids written, the independent geometric check judges the output before
     // it replaces OUT: a plan whose geometry does not hold up is an error, not a result.
@@ -273,6 +275,14 @@ int main(int argc, char** argv) {
   verify->add_flag("--json", verify_json, "print JSON");
   verify->add_option("--clearance", verify_clearance, "per-side clearance of the joints, mm")->check(CLI::NonNegativeNumber);
 
+  std::string view_dir;
+  bool view_serve = false;
+  int view_port = 8017;
+  CLI::App* view = app.add_subcommand("view", "the run's browser viewer: print its path, or serve OUT on localhost");
+  view->add_option("out", view_dir, "an OUT folder written by rif run")->required();
+  view->add_flag("--serve", view_serve, "serve OUT on http://127.0.0.1 until interrupted");
+  view->add_option("--port", view_port, "port for --serve (0: any free one)")->check(CLI::Range(0, 65535));
+
   bool plugins_json = false;
   CLI::App* plugins = app.add_subcommand("plugins", "list the registered plugins and their options");
   plugins->add_flag("--json", plugins_json, "print JSON");
@@ -290,6 +300,7 @@ int main(int argc, char** argv) {
     if (*analyze) return cmd_analyze(analyze_file, analyze_json, max_states);
     if (*plugins) return cmd_plugins(plugins_json);
     if (*verify) return rif::cli::run_verify_command(verify_dir, verify_json, verify_clearance, std::cout, std::cerr);
+    if (*view) return rif::cli::run_view_command(view_dir, view_serve, view_port, std::cout, std::cerr);
   } catch (const rif::config::ConfigError& e) {
     return report_config_error(e);
   } catch (const rif::pipeline::NoSolutionError& e) {

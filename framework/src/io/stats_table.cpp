@@ -1,6 +1,7 @@
 #include "rif/io/stats_table.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 
 namespace rif::io {
@@ -131,6 +132,20 @@ std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::St
     line("of which plans judged by their solids (s)" + count, seconds_text(*geometry, 3), paper ? "-" : "");
   }
   return out;
+}
+
+std::string pictures_markdown(const JointPlan& plan, const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::string out;
+  for (const DesignPlan& d : plan.designs) {
+    std::string row;
+    for (const char* view : {"assembled", "exploded"}) {
+      const std::string rel = "designs/" + d.design + "/" + view + ".png";
+      if (fs::exists(fs::path(out_dir) / rel)) row += "![" + d.design + ", " + view + "](" + rel + ") ";
+    }
+    if (!row.empty()) out += "**" + d.design + "**\n\n" + row.substr(0, row.size() - 1) + "\n\n";
+  }
+  return out.empty() ? out : "\n## Pictures\n\n" + out;
 }
 
 }  // namespace rif::io

@@ -11,7 +11,13 @@
 #include <set>
 #include <string>
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "rif/io/png.hpp"
 #include "rif/io/xml.hpp"
+#include "rif/model/part_solids.hpp"
+#include "rif/render/pictures.hpp"
 #include "rif/analysis/disassembly.hpp"
 #include "rif/io/files.hpp"
 #include "rif/plugin/registry.hpp"
@@ -88,6 +94,7 @@ struct Writer {
   const std::vector<std::string>& labels;
   bool markdown;
   std::set<std::size_t> keys;
+  StepPicture picture;
 
   std::string bold(const std::string& s) const { return markdown ? "**" + s + "**" : s; }
   std::string code(const std::string& s) const { return markdown ? "`" + s + "`" : s; }
@@ -109,9 +116,20 @@ struct Writer {
     return out;
   }
 
+  // The picture of a step, on its own line inside the step's list item.
+  void add_picture(const std::string& number, const AssemblyStep& s, const std::vector<std::size_t>& placed,
+                   const std::string& indent, std::string& out) const {
+    if (!picture) return;
+    const std::string link = picture(number, s, placed);
+    if (link.empty()) return;
+    out += markdown ? "\n" + indent + "   ![Step " + number + "](" + link + ")\n\n"
+                    : indent + "    (picture: " + link + ")\n";
+  }
+
   void write(const std::vector<AssemblyStep>& steps, const std::string& number_prefix, int depth,
              std::string& out) const {
     const std::string indent(static_cast<std::size_t>(depth) * (markdown ? 3 : 4), ' ');
+    std::vector<std::size_t> placed;  // the parts of this group's earlier steps
     for (std::size_t i = 0; i < steps.size(); ++i) {
       const AssemblyStep& s = steps[i];
       const std::string number = number_prefix + std::to_string(i + 1);
@@ -123,12 +141,16 @@ struct Writer {
         } else {
           out += "Place " + list(s.parts, true) + (depth == 0 ? " as the base.\n" : " first.\n");
         }
+        add_picture(number, s, placed, indent, out);
+        placed.insert(placed.end(), s.parts.begin(), s.parts.end());
         continue;
       }
       const std::string towards = bold(direction_words(*s.direction));
       if (s.substeps.empty()) {
         out += "Insert " + list(s.parts, true) + ": move " + (s.parts.size() == 1 ? "it" : "them") + " along " +
                towards + ".\n";
+        add_picture(number, s, placed, indent, out);
+        placed.insert(placed.end(), s.parts.begin(), s.parts.end());
         continue;
       }
       out += "Build a sub-assembly of " + list(s.parts, false) + ":\n";
@@ -138,6 +160,8 @@ struct Writer {
       if (markdown) out += "\n";
       out += indent + (markdown ? "   " : "    ") + "Then insert the sub-assembly (step " + number + "): move it along " +
              towards + ".\n";
+      add_picture(number, s, placed, indent, out);
+      placed.insert(placed.end(), s.parts.begin(), s.parts.end());
     }
   }
 };
@@ -218,6 +242,33 @@ std::string svg_id(const std::string& name) {
   return out;
 }
 
+// One step picture to render.
+struct StepPictureJob {
+  std::size_t design = 0;
+  fs::path file;
+  std::vector<std::size_t> placed;
+  std::vector<std::size_t> moving;
+  std::optional<Direction> direction;
+};
+
+// Renders the pictures on the run's threads (each is independent) and writes them.
+void render_step_pictures(pipeline::Context& ctx, const JointPlan& plan, const PartSolids* solids,
+                          const std::vector<StepPictureJob>& jobs, int width) {
+  render::View view;
+  view.width = width;
+  view.height = width * 3 / 4;
+  view.supersample = 2;
+  pipeline::Progress rendered = ctx.progress("step pictures", jobs.size());
+  const auto one = [&](std::size_t i) {
+    const StepPictureJob& j = jobs[i];
+    const render::Image image = render::step_picture(plan, j.design, solids, j.placed, j.moving, j.direction, view);
+    io::write_file_atomically(j.file.string(), io::png_bytes(image.width, image.height, image.rgb));
+    rendered.advance();
+  };
+  tbb::task_arena arena(std::max(1, ctx.threads()));
+  arena.execute([&] { tbb::parallel_for(std::size_t{0}, jobs.size(), one); });
+}
+
 std::string safe_file_name(const std::string& name) {
   std::string out;
   for (char c : name) {
@@ -237,8 +288,9 @@ std::vector<AssemblyStep> assembly_steps(const DesignPlan& design) {
   return steps_from(design.assembly, ids, design.disassembly, keys);
 }
 
-std::string instructions_text(const DesignPlan& design, const std::vector<std::string>& labels, bool markdown) {
-  Writer w{design, labels, markdown, {}};
+std::string instructions_text(const DesignPlan& design, const std::vector<std::string>& labels, bool markdown,
+                              const StepPicture& picture) {
+  Writer w{design, labels, markdown, {}, picture};
   for (const CageId k : design.keys) w.keys.insert(k.value);
   const std::vector<AssemblyStep> steps = assembly_steps(design);
   std::map<std::size_t, std::size_t> step_of;
@@ -391,6 +443,10 @@ const config::Schema<InstructionsExporter::Options>& InstructionsExporter::schem
     s.field("explode_step", &Options::explode_step,
             "exploded view: displacement per assembly step (mm); 0 = a tenth of the design's largest extent")
         .ge(0);
+    s.field("pictures", &Options::pictures, "also render a PNG picture per step (instructions/<design>/step_<n>.png)");
+    s.field("picture_width", &Options::picture_width, "width of the step pictures (pixels; height 3/4 of it)")
+        .ge(64)
+        .le(4096);
     return s;
   }();
   return schema;
@@ -402,9 +458,11 @@ std::vector<std::string> InstructionsExporter::needs() const { return {JointPlan
 
 void InstructionsExporter::run(pipeline::Context& ctx) {
   const JointPlan& plan = ctx.get<JointPlan>();
+  const PartSolids* solids = ctx.has<PartSolids>() ? &ctx.get<PartSolids>() : nullptr;
   const fs::path folder = fs::path(ctx.output_dir()) / "instructions";
   const bool markdown = options_.format != "txt";
   const auto step = static_cast<Length>(std::llround(options_.explode_step * kUnitsPerMm));
+  std::vector<StepPictureJob> jobs;
   for (std::size_t di = 0; di < plan.designs.size(); ++di) {
     const DesignPlan& design = plan.designs[di];
     std::vector<std::string> labels;
@@ -414,12 +472,23 @@ void InstructionsExporter::run(pipeline::Context& ctx) {
       ctx.warn("exporters.instructions: " + design.design + ": the planned disassembly is " +
                std::string(to_string(design.disassembly.status)) + "; its instructions start from the stuck parts");
     const std::string stem = safe_file_name(design.design);
+    StepPicture picture;
+    if (options_.pictures)
+      picture = [&, di](const std::string& number, const AssemblyStep& s, const std::vector<std::size_t>& placed) {
+        std::string n = number;
+        std::replace(n.begin(), n.end(), '.', '_');
+        const std::string file = "step_" + n + ".png";
+        jobs.push_back({di, folder / stem / file, placed, s.parts, s.direction});
+        return stem + "/" + file;
+      };
     io::write_file_atomically((folder / (stem + (markdown ? ".md" : ".txt"))).string(),
-                              instructions_text(design, labels, markdown));
+                              instructions_text(design, labels, markdown, picture));
     if (options_.svg) io::write_file_atomically((folder / (stem + ".svg")).string(), exploded_svg(design, step));
   }
+  render_step_pictures(ctx, plan, solids, jobs, options_.picture_width);
   ctx.info("exporters.instructions: wrote instructions for " + std::to_string(plan.designs.size()) + " design" +
-           (plan.designs.size() == 1 ? "" : "s"));
+           (plan.designs.size() == 1 ? "" : "s") +
+           (jobs.empty() ? std::string() : " with " + std::to_string(jobs.size()) + " step pictures"));
 }
 
 }  // namespace rif::plugins::exporters

@@ -11,6 +11,11 @@
 ///   steps (its disassembly, planned on its own, reversed) come first, then it goes in as one.
 ///   Keys are marked and listed by step, latest first (they normally go in last; the last one
 ///   locks the design).
+/// - `instructions/<design>/step_<n>.png` (option `pictures`): a picture per step, rendered
+///   offscreen (rif/render/pictures.hpp): the parts placed so far, the part(s) going in
+///   highlighted and set back along their way in, with an arrow into place; shown in the
+///   instructions below their step. Parts have their joints when an exporters.meshes stage made
+///   the solids ("solids"), else they are boxes.
 /// - `instructions/<design>.svg` (option `svg`): an exploded view, an isometric projection
 ///   (viewed from +x +y +z, z up) of each part's world box, moved away from its place along its
 ///   removal direction by `explode_step` times its assembly step (parts that go in later come
@@ -24,6 +29,7 @@
 /// 3. Insert key P3 (back): move it along +y. The last key in locks the design.
 /// ```
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,9 +64,17 @@ struct AssemblyStep {
 /// at the top level (in a group step through its substeps too).
 std::vector<AssemblyStep> assembly_steps(const DesignPlan& design);
 
+/// Gives the link (relative to the instructions file) of the picture of one step, or "" for
+/// none: called with the step's number ("3", "5.1"), the step, and the parts its group's earlier
+/// steps placed.
+using StepPicture = std::function<std::string(const std::string& number, const AssemblyStep& step,
+                                              const std::vector<std::size_t>& placed)>;
+
 /// The instructions text for one design (`markdown`: Markdown, else plain text).
-/// `labels` names each cage (DecomposedCage::label, by cage id; may be empty).
-std::string instructions_text(const DesignPlan& design, const std::vector<std::string>& labels, bool markdown);
+/// `labels` names each cage (DecomposedCage::label, by cage id; may be empty). Each step shows
+/// the picture `picture` links to, when given.
+std::string instructions_text(const DesignPlan& design, const std::vector<std::string>& labels, bool markdown,
+                              const StepPicture& picture = {});
 
 /// The exploded view of one design as SVG; `step` is the displacement per assembly step in
 /// units (0: a tenth of the design's largest extent).
@@ -78,6 +92,10 @@ class InstructionsExporter : public pipeline::Stage {
     /// Displacement per assembly step in the exploded view, mm; 0 picks a tenth of the
     /// design's largest extent.
     double explode_step = 0.0;
+    /// Also render a PNG picture per step, shown in the instructions.
+    bool pictures = true;
+    /// Width of the step pictures, pixels (their height is three quarters of it).
+    int picture_width = 640;
   };
 
   /// The option schema (what `rif plugins` lists).

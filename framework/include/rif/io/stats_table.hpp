@@ -67,4 +67,9 @@ const PaperExperiment* find_paper_experiment(std::string_view name, const std::v
 std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::StageTiming>& timings,
                            const std::string& experiment_name);
 
+/// A "Pictures" section for stats.md showing, per design of `plan`, the pictures an
+/// exporters.pictures stage wrote below `out_dir` (designs/<name>/assembled.png, exploded.png;
+/// links relative to out_dir); empty when there are none.
+std::string pictures_markdown(const JointPlan& plan, const std::string& out_dir);
+
 }  // namespace rif::io

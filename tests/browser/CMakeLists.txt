@@ -3,7 +3,8 @@
 # first (fixture rif_viewer_outputs, in build/test_outputs/), then
 #   viewer.browser   the page in headless Chromium (tools/viewer/test/browser_test.mjs),
 #   viewer.gltf      every .glb through the Khronos glTF validator and a reader of its own,
-#   viewer.3mf       fabrication/parts.3mf through a reader that knows only the 3MF spec.
+#   viewer.3mf       fabrication/parts.3mf through a reader that knows only the 3MF spec;
+# and viewer.timeline, the page's motion on its own.
 # tools/setup.sh installs Chromium, Node.js and tools/viewer's npm packages.
 add_executable(rif_write_bench_out write_bench_out.cpp)
 target_link_libraries(rif_write_bench_out PRIVATE rif_test_support)
@@ -35,4 +36,6 @@ add_test(NAME viewer.browser
 add_test(NAME viewer.gltf COMMAND ${RIF_NODE} ${viewer_tests}/check_gltf.mjs ${out_dirs})
 add_test(NAME viewer.3mf COMMAND ${RIF_PYTHON} ${PROJECT_SOURCE_DIR}/tools/reference/check_3mf.py ${out_dirs})
 set_tests_properties(viewer.browser viewer.gltf viewer.3mf PROPERTIES FIXTURES_REQUIRED rif_viewer_outputs)
+# The viewer's motion without a browser (node's test runner).
+add_test(NAME viewer.timeline COMMAND ${RIF_NODE} --test ${viewer_tests}/timeline.test.mjs)
 set_tests_properties(viewer.browser PROPERTIES TIMEOUT 600)

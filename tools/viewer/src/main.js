@@ -196,8 +196,15 @@ function frame(box, scale = 1) {
   grid.position.set(centre.x, centre.y, Math.min(0, box.min.z));
 }
 
+// Takes a group out of the scene with its labels (three.js removes the element of a label only
+// when the label itself is removed, not its group).
+function removeGroup(group) {
+  scene.remove(group);
+  group.traverse((o) => { if (o.isCSS2DObject && o.element.parentNode) o.element.remove(); });
+}
+
 function showDesign(index) {
-  if (designGroup) scene.remove(designGroup);
+  if (designGroup) removeGroup(designGroup);
   state.design = index;
   designGroup = buildDesign(index);
   scene.add(designGroup);
@@ -223,7 +230,7 @@ function apply() {
   highlight();
 }
 
-// The picked part glows blue wherever it is; keys glow amber.
+// The picked part is lit up and outlined in blue wherever it is; keys glow amber.
 function highlight() {
   dirty = true;
   for (const g of [designGroup, partsGroup]) {
@@ -231,8 +238,10 @@ function highlight() {
     for (const mesh of g.children) {
       const picked = state.picked !== null && mesh.userData.part === state.picked;
       const key = !mesh.userData.common && data.designs[state.design].placements[mesh.userData.index]?.key;
-      mesh.material.emissive.set(picked ? 0x1f6feb : key ? 0x6b4100 : 0x000000);
-      mesh.material.emissiveIntensity = picked ? 0.45 : key ? 0.35 : 0;
+      mesh.material.emissive.set(picked ? 0xffffff : key ? 0x6b4100 : 0x000000);
+      mesh.material.emissiveIntensity = picked ? 0.28 : key ? 0.35 : 0;
+      const edges = mesh.children.find((c) => c.isLineSegments);
+      edges.material.color.set(picked ? 0x1f6feb : key ? 0xc27c0e : 0x20262c);
     }
   }
 }
@@ -274,7 +283,9 @@ function stepTransition(dt) {
     const start = tr.starts.get(mesh.userData.index);
     if (start) {
       mesh.position.lerpVectors(start.position, mesh.userData.base, e);
-      mesh.position.z += lift * height;
+      // Parts that change place rise on their way, over the parts that stay.
+      const moves = start.position.distanceTo(mesh.userData.base) > 0.5 || start.quaternion.angleTo(mesh.userData.baseQuaternion) > 1e-3;
+      if (moves) mesh.position.z += lift * height;
       mesh.quaternion.slerpQuaternions(start.quaternion, mesh.userData.baseQuaternion, e);
       setOpacity(mesh, 1);
     } else {
@@ -284,10 +295,11 @@ function stepTransition(dt) {
   for (const mesh of tr.old.children)
     if (tr.plan.leaving.includes(mesh.userData.index)) setOpacity(mesh, Math.max(0, 1 - e * 2));
   if (tr.t >= TRANSITION) {
-    scene.remove(tr.old);
+    removeGroup(tr.old);
     state.transition = null;
     frame(designBounds(state.design));
     apply();
+    panel.update();
   }
 }
 

@@ -52,7 +52,7 @@ export class Panel {
     for (const b of $('modes').querySelectorAll('button')) b.classList.toggle('on', b.dataset.mode === state.mode);
     const keys = d.placements.filter((p) => p.key).map((p) => p.name);
     $('design-info').replaceChildren(
-      `${d.placements.length} parts, ${d.joints} joints, `,
+      `${d.placements.length} parts, ${d.joints} joint${d.joints === 1 ? '' : 's'}, `,
       el('span', { className: 'key', textContent: keys.length ? `key${keys.length > 1 ? 's' : ''} ${keys.join(', ')}` : 'no key' }),
       d.interlocking ? ', interlocking.' : ', not interlocking.');
     $('explode-controls').hidden = state.mode !== 'exploded';
@@ -61,7 +61,9 @@ export class Panel {
     const end = T.duration(d);
     $('scrub').value = end > 0 ? String(state.time / end) : '0';
     $('step-label').textContent = this.stepWords(d);
-    $('caption').textContent = state.mode === 'parts' ? 'The common set of parts' : `${d.name}: ${state.mode === 'disassembly' ? 'taking it apart' : state.mode}`;
+    const tr = state.transition;
+    $('caption').textContent = tr ? `${data.designs[tr.from].name} into ${d.name}: each part to its place`
+      : state.mode === 'parts' ? 'The common set of parts' : `${d.name}: ${state.mode === 'disassembly' ? 'taking it apart' : state.mode}`;
     $('targets').replaceChildren(...data.designs.map((other, i) => el('button', {
       textContent: other.name, disabled: i === state.design, onclick: () => this.actions.reconfigure(i),
     })));

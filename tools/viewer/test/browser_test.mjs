@@ -186,6 +186,9 @@ async function checkOut(browser, out) {
     const moves = await page.$$eval('#moves li', (items) => items.map((i) => i.innerText));
     check(meshes.length === to.placements.length && meshes.every((m) => m.visible), `${name}: the switch into ${to.name} ends with its ${to.placements.length} parts in place`);
     check(moves.length >= to.placements.length, `${name}: the switch lists where each part goes (${moves.length} lines)`);
+    const keyLabels = await page.$$eval('#view .label.key', (ls) => ls.filter((l) => l.style.display !== 'none').map((l) => l.textContent));
+    const keys = to.placements.filter((p) => to.keys.includes(p.name)).map((p) => `key ${p.name}`);
+    check(JSON.stringify(keyLabels.sort()) === JSON.stringify(keys.sort()), `${name}: ${to.name}'s keys are marked, and only they (${keyLabels.join(', ')})`);
     if (shots) writeFileSync(join(shots, `${name}_switch.png`), await page.screenshot());
   }
   check(errors.length === 0, `${name}: no console error${errors.length ? `: ${errors.join(' | ')}` : ''}`);

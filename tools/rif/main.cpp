@@ -20,12 +20,14 @@
 #include "rif/config/experiment.hpp"
 #include "rif/io/analysis_report.hpp"
 #include "rif/io/assembly_yaml.hpp"
+#include "rif/io/output_folder.hpp"
 #include "rif/io/puz.hpp"
 #include "rif/io/result_json.hpp"
 #include "rif/io/result_write.hpp"
 #include "rif/io/stats_table.hpp"
 #include "rif/analysis/geometric_check.hpp"
 #include "rif/model/joint_plan.hpp"
+#include "interrupts.hpp"
 #include "verify_command.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
@@ -144,23 +146,19 @@ struct RunFlags {
 
 int cmd_run(const RunFlags& flags) {
   const rif::Registry registry = make_registry();
-  rif::pipeline::Prepared prepared = rif::pipeline::prepare(flags.config, flags.overrides, registry);
+  // OUT is checked with the config, so that a run that could not write its output never starts.
+  rif::config::Diagnostics out_problems;
+  const std::optional<fs::path> out = rif::io::resolve_output_folder(flags.out, flags.config, out_problems);
+  rif::pipeline::Prepared prepared = rif::pipeline::prepare(flags.config, flags.overrides, registry, out_problems);
   const rif::config::ExperimentConfig& config = prepared.config;
   rif::pipeline::Pipeline& pipeline = prepared.pipeline;
 
   // Nothing half-written: stages write into a staging folder beside OUT, which replaces OUT only
-  // once every stage has finished.
-  const fs::path out = fs::absolute(flags.out);
-  const fs::path staging = out.parent_path() / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      if (!dir.empty()) fs::remove_all(dir, ec);
-    }
-  } cleanup{staging};
+  // once every stage has finished (rif/io/output_folder.hpp).
+  rif::io::OutputFolder output(*out);
+  const rif::cli::RemoveStagingOnSignal interrupts(output);
+  const fs::path& staging = output.staging();
+  for (const std::string& note : output.cleaned()) std::cerr << "rif: " << note << "\n";
 
   rif::pipeline::RunOptions options;
   options.output_dir = staging.string();
@@ -225,11 +223,9 @@ int cmd_run(const RunFlags& flags) {
       const rif::GeometricReport report = rif::check_output_dir(staging.string());
       std::ofstream(staging / "verification.txt") << rif::to_text(report);
       if (!report.ok) {
-        const fs::path failed = out.parent_path() / (out.filename().string() + ".failed");
-        std::error_code rm;
-        fs::remove_all(failed, rm);
-        fs::rename(staging, failed);
-        cleanup.dir.clear();
+        fs::path failed = *out;
+        failed += ".failed";
+        output.commit_as(failed);
         std::cerr << rif::to_text(report);
         throw std::logic_error("the geometric verification of the output failed (kept in " + failed.string() + ")");
       }
@@ -237,11 +233,8 @@ int cmd_run(const RunFlags& flags) {
     }
   }
 
-  std::error_code ec;
-  fs::remove_all(out, ec);
-  fs::rename(staging, out);
-  cleanup.dir.clear();
-  if (!flags.quiet) std::cerr << "rif: wrote " << out.string() << "\n";
+  output.commit();
+  if (!flags.quiet) std::cerr << "rif: wrote " << out->string() << "\n";
   return kExitDone;
 }
 

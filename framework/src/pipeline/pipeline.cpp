@@ -19,7 +19,11 @@ Pipeline Pipeline::build(const config::ExperimentConfig& config, const Registry&
 
 Prepared prepare(const std::string& config_path, const std::vector<std::string>& overrides,
                  const Registry& registry) {
-  config::Diagnostics diags;
+  return prepare(config_path, overrides, registry, config::Diagnostics{});
+}
+
+Prepared prepare(const std::string& config_path, const std::vector<std::string>& overrides,
+                 const Registry& registry, config::Diagnostics diags) {
   config::ExperimentConfig config = config::load_experiment(config_path, overrides, diags);
   Pipeline pipeline = Pipeline::build(config, registry, diags);
   diags.throw_if_any();

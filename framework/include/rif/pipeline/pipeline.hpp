@@ -113,6 +113,10 @@ struct Prepared {
 /// with all of them, so one call reports everything that is wrong.
 Prepared prepare(const std::string& config_path, const std::vector<std::string>& overrides,
                  const Registry& registry);
+/// The same, reporting `earlier` (problems the caller found, e.g. with the output folder) first
+/// in the one ConfigError.
+Prepared prepare(const std::string& config_path, const std::vector<std::string>& overrides,
+                 const Registry& registry, config::Diagnostics earlier);
 
 /// An experiment run into a fresh context, for tests, benchmarks and tools.
 struct ExperimentRun {

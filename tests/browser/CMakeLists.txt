@@ -32,7 +32,7 @@ endif()
 set(viewer_tests ${PROJECT_SOURCE_DIR}/tools/viewer/test)
 add_test(NAME viewer.browser
          COMMAND ${RIF_NODE} ${viewer_tests}/browser_test.mjs --chromium ${RIF_CHROMIUM}
-                 --screenshots ${outputs}/screenshots ${out_dirs})
+                 --screenshots ${outputs}/screenshots --rif $<TARGET_FILE:rif> ${out_dirs})
 add_test(NAME viewer.gltf COMMAND ${RIF_NODE} ${viewer_tests}/check_gltf.mjs ${out_dirs})
 add_test(NAME viewer.3mf COMMAND ${RIF_PYTHON} ${PROJECT_SOURCE_DIR}/tools/reference/check_3mf.py ${out_dirs})
 set_tests_properties(viewer.browser viewer.gltf viewer.3mf PROPERTIES FIXTURES_REQUIRED rif_viewer_outputs)

@@ -5,7 +5,8 @@
 // every part gone, played through the page's own Play button; the exploded view, the common
 // parts, picking (the cut-list row of fabrication/cutlist.csv) and the switch into another
 // design work; a screenshot per design is saved and is not blank.
-//   node browser_test.mjs [--chromium PATH] [--screenshots DIR] OUT...
+// With --rif PATH, the first OUT is also opened as `rif view OUT --serve` serves it.
+//   node browser_test.mjs [--chromium PATH] [--screenshots DIR] [--rif PATH] OUT...
 // Prints one line per check and "N passed, N failed"; exits 1 on any failure.
 
 import puppeteer from 'puppeteer-core';
@@ -13,14 +14,17 @@ import { PNG } from 'pngjs';
 import { readFileSync, mkdirSync, writeFileSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { join, basename, resolve } from 'node:path';
 import { tmpdir } from 'node:os';
+import { spawn } from 'node:child_process';
 
 const args = process.argv.slice(2);
 let chromium = '/usr/bin/chromium';
 let shots = null;
+let rif = null;
 const outs = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') chromium = args[++i];
   else if (args[i] === '--screenshots') shots = args[++i];
+  else if (args[i] === '--rif') rif = args[++i];
   else outs.push(resolve(args[i]));
 }
 if (outs.length === 0) {
@@ -77,7 +81,7 @@ async function checkOut(browser, out) {
   const result = JSON.parse(readFileSync(join(out, 'result.json'), 'utf8'));
   const name = basename(out);
   const page = await browser.newPage();
-  await page.setViewport({ width: 1280, height: 800 });
+  await page.setViewport({ width: 1024, height: 640 });
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
@@ -98,7 +102,7 @@ async function checkOut(browser, out) {
       `${name}/${d.name}: one mesh per placed part (${count} for ${placements.length}: ${placements.join(' ')})`);
     check(meshes.every((m, i) => m.part === d.placements[i].part), `${name}/${d.name}: each mesh is its placement's part`);
     await page.evaluate(() => rifViewer.renderNow());
-    const png = await page.screenshot({ clip: { x: 340, y: 0, width: 940, height: 800 } });
+    const png = await page.screenshot({ clip: { x: 340, y: 0, width: 684, height: 640 } });
     if (shots) {
       mkdirSync(shots, { recursive: true });
       writeFileSync(join(shots, `${name}_${d.name}.png`), png);
@@ -195,6 +199,31 @@ async function checkOut(browser, out) {
   await page.close();
 }
 
+// `rif view OUT --serve`: the page over HTTP from 127.0.0.1, as a user would open it.
+async function checkServed(browser, out) {
+  const server = spawn(rif, ['view', out, '--serve', '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  try {
+    const url = await new Promise((done, fail) => {
+      let text = '';
+      server.stdout.on('data', (d) => { text += d; if (text.includes('\n')) done(text.trim()); });
+      server.on('exit', (code) => fail(new Error(`rif view exited ${code}`)));
+    });
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    await page.goto(url, { waitUntil: 'load' });
+    await page.waitForFunction('window.rifViewer && window.rifViewer.ready', { timeout: 30000 });
+    const result = JSON.parse(readFileSync(join(out, 'result.json'), 'utf8'));
+    const count = await page.evaluate(() => rifViewer.placedMeshCount());
+    check(url.startsWith('http://127.0.0.1:') && count === result.designs[0].placements.length && errors.length === 0,
+      `${basename(out)}: served by rif view --serve at ${url}, ${count} meshes, no console error`);
+    await page.close();
+  } finally {
+    server.kill('SIGTERM');
+  }
+}
+
 const profile = mkdtempSync(join(tmpdir(), 'rif-chromium-'));
 const browser = await puppeteer.launch({
   executablePath: chromium,
@@ -209,6 +238,13 @@ try {
       await checkOut(browser, out);
     } catch (e) {
       check(false, `${basename(out)}: ${e.message}`);
+    }
+  }
+  if (rif) {
+    try {
+      await checkServed(browser, outs[0]);
+    } catch (e) {
+      check(false, `rif view --serve: ${e.message}`);
     }
   }
 } finally {

@@ -101,8 +101,7 @@ function buildDesign(index) {
       baseQuaternion: mesh.quaternion.clone() };
     if (p.key) {
       const box = geometries[p.part].mesh.boundingBox;
-      const top = new THREE.Vector3((box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2, (box.min.z + box.max.z) / 2);
-      mesh.add(label(`key ${p.name}`, 'label key', top));
+      mesh.add(label(`key ${p.name}`, 'label key', box.getCenter(new THREE.Vector3())));
     }
     group.add(mesh);
   });

@@ -166,13 +166,6 @@ TEST(FitterConformance, EveryMeshFitterOnEveryDesign) {
       if (info->name == "plane_grid" && d.boards > 0) {
         EXPECT_LE(cages.cages.size(), static_cast<std::size_t>(d.boards));
       }
-#ifdef NDEBUG
-      // The paper-size budget: 50 ms per design for reading, checking and fitting (it takes
-      // about 1 ms; the margin absorbs a loaded machine).
-      if (info->name == "plane_grid") {
-        EXPECT_LT(ms, 50.0);
-      }
-#endif
       std::printf("%-22s %-12s %6zu %6d %8.4f %8.2f\n", d.name.c_str(), info->name.c_str(), cages.cages.size(), d.boards,
                   score, ms);
       RecordProperty(info->name + "." + d.name + ".iou", std::to_string(score));

@@ -7,7 +7,7 @@
 set_property(GLOBAL PROPERTY RIF_PLUGIN_FUNCTIONS "")
 set_property(GLOBAL PROPERTY RIF_PLUGIN_TARGETS "")
 
-set(RIF_PLUGIN_KINDS cage_fitters decomposers joints interlocking connections exporters)
+set(RIF_PLUGIN_KINDS cage_fitters decomposers joints interlocking connections exporters generators)
 
 function(rif_add_plugin)
   cmake_parse_arguments(P "" "KIND;NAME" "SOURCES" ${ARGN})

@@ -134,6 +134,15 @@ void add_full_block(RowsOf<kWords>& g, std::size_t a, std::size_t b) {
   }
 }
 
+// What the plain contacts block, on rows that do not start from the `joined` table.
+template <std::size_t kWords, class Plain>
+void add_plain(RowsOf<kWords>& g, const std::vector<Plain>& plain) {
+  for (const Plain& p : plain) {
+    set_bit(g.row(p.normal, p.a), p.b);
+    set_bit(g.row(opposite_code(p.normal), p.b), p.a);
+  }
+}
+
 bool meets(const Word* row, const Word* set, std::size_t words) {
   for (std::size_t w = 0; w < words; ++w)
     if (row[w] & set[w]) return true;
@@ -393,6 +402,15 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
         set_bit(row_b, k.a);
       }
     }
+    // Plain contacts block along their normal only, whatever the plan: in the starting rows.
+    if (di < model.plain.size()) {
+      for (const DesignConnection& c : model.plain[di]) {
+        const DesignTables::Plain p{c.cage_a.value, c.cage_b.value, code_of(c.normal)};
+        t.plain.push_back(p);
+        set_bit(t.joined.data() + (p.normal * t.n + p.a) * t.words, p.b);
+        set_bit(t.joined.data() + (opposite_code(p.normal) * t.n + p.b) * t.words, p.a);
+      }
+    }
     t.forbidden.assign(t.n, 0);
     if (di < options_.extra_free.size() && !options_.extra_free[di].empty() &&
         options_.extra_free[di].size() != t.connections.size())
@@ -472,6 +490,7 @@ PlanVerdict PlanChecker::judge_rows(const DesignTables& t, std::span<const Direc
       add_joint_free(g, k.a, k.b, static_cast<std::uint8_t>((1U << wa) | k.extra[wa]));
     }
   }
+  if (!t.simple) add_plain(g, t.plain);
   // Removal rows: swept paths plus joints.
   RowsOf<kWords> r = scratch<kWords>(s.r, t.n, words);
   const std::size_t cells = 6 * t.n * words;
@@ -541,6 +560,12 @@ GroupCheck PlanChecker::check_group(std::size_t design, std::span<const CageId> 
       if (k.rot_b[cb] != opposite_code(wa) || !((k.allowed >> wa) & 1U)) return out;
       add_joint_free(g, i, static_cast<std::size_t>(j), static_cast<std::uint8_t>((1U << wa) | k.extra[wa]));
     }
+  }
+  for (const DesignTables::Plain& p : t.plain) {
+    const int i = local(p.a), j = local(p.b);
+    if (i < 0 || j < 0) continue;
+    set_bit(g.row(p.normal, static_cast<std::size_t>(i)), static_cast<std::size_t>(j));
+    set_bit(g.row(opposite_code(p.normal), static_cast<std::size_t>(j)), static_cast<std::size_t>(i));
   }
   out.complete = true;
   Word all = cages.size() == 64 ? ~Word{0} : ((Word{1} << cages.size()) - 1);
@@ -638,6 +663,10 @@ bool PlanChecker::may_complete_rows(const DesignTables& t, std::span<const Direc
       add_joint_free(g, k.a, k.b, free);
       add_joint_free(lo, k.a, k.b, free);
     }
+  }
+  if (!t.simple) {
+    add_plain(g, t.plain);
+    add_plain(lo, t.plain);
   }
   std::size_t keys = 0, maybe_keys = 0, non_keys = 0;
   std::size_t first = t.n;

@@ -99,6 +99,32 @@ std::optional<BoxContact> face_contact(const Box& a, const Box& b) {
   return BoxContact{make_direction(touching_axis, sgn), rect};
 }
 
+std::vector<IndexedContact> face_contacts(const std::vector<Box>& boxes) {
+  std::vector<IndexedContact> out;
+  // Per axis, the boxes by the coordinate of their lower face; a box's upper face can only
+  // touch the lower faces on its own plane.
+  for (int ax = 0; ax < 3; ++ax) {
+    std::vector<std::pair<Length, std::size_t>> lower;
+    lower.reserve(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) lower.emplace_back(boxes[i].min[ax], i);
+    std::sort(lower.begin(), lower.end());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const Length plane = boxes[i].max[ax];
+      auto it = std::lower_bound(lower.begin(), lower.end(), std::make_pair(plane, std::size_t{0}));
+      for (; it != lower.end() && it->first == plane; ++it) {
+        const std::size_t j = it->second;
+        if (j == i) continue;
+        if (const auto c = face_contact(boxes[std::min(i, j)], boxes[std::max(i, j)]))
+          out.push_back({std::min(i, j), std::max(i, j), *c});
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const IndexedContact& x, const IndexedContact& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  return out;
+}
+
 bool in_swept_path(const Box& moving, Direction d, const Box& obstacle) {
   // The swept volume is the moving box stretched to infinity along d; intersect open interiors.
   const int ax = axis(d);

@@ -152,9 +152,9 @@ std::vector<std::string> check_decomposition(const Decomposition& d, const CageS
         continue;
       }
       const DecompositionPart& part = d.parts[c.part.value];
-      if (part_seen[c.part.value]) problem(where + ": part " + part.name + " is used twice in the design");
+      if (part_seen[c.part.value] && !part.tileable) problem(where + ": part " + part.name + " is used twice in the design");
+      if (!part_seen[c.part.value]) users[c.part.value].push_back(DesignId(static_cast<DesignId::value_type>(di)));
       part_seen[c.part.value] = 1;
-      users[c.part.value].push_back(DesignId(static_cast<DesignId::value_type>(di)));
       const Box placed = c.pose.apply(Box{{0, 0, 0}, part.size});
       if (placed != c.box) {
         problem(where + ": part " + part.name + " of size " + format_mm(part.size) + " mm placed by its pose is " +

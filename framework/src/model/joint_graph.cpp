@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -223,13 +224,18 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
   // Connections: from each design's own contacts (not from the uses), so that a contact the
   // joint locations miss is reported instead of silently dropped.
   model.connections.resize(d.designs.size());
+  model.plain.resize(d.designs.size());
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
     const DesignId design(static_cast<DesignId::value_type>(di));
-    for (std::size_t a = 0; a < dd.cages.size(); ++a) {
-      for (std::size_t b = a + 1; b < dd.cages.size(); ++b) {
-        const auto contact = face_contact(dd.cages[a].box, dd.cages[b].box);
-        if (!contact) continue;
+    std::vector<Box> boxes;
+    boxes.reserve(dd.cages.size());
+    for (const DecomposedCage& cage : dd.cages) boxes.push_back(cage.box);
+    auto plain = dd.plain_contacts.begin();  // sorted, as the contacts are
+    for (const IndexedContact& found : face_contacts(boxes)) {
+      const std::size_t a = found.a, b = found.b;
+      const auto contact = std::optional<BoxContact>(found.contact);
+      {
         DesignConnection c;
         c.design = design;
         c.cage_a = dd.cages[a].id;
@@ -237,11 +243,32 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
         c.part_a = dd.cages[a].part;
         c.part_b = dd.cages[b].part;
         c.normal = contact->normal;
+        while (plain != dd.plain_contacts.end() && std::pair(plain->first.value, plain->second.value) <
+                                                       std::pair(c.cage_a.value, c.cage_b.value))
+          ++plain;
+        if (plain != dd.plain_contacts.end() && plain->first == c.cage_a && plain->second == c.cage_b) {
+          model.plain[di].push_back(std::move(c));
+          continue;
+        }
+        const auto ha = by_use.find({design.value, c.cage_a.value, c.cage_b.value});
+        const auto hb = by_use.find({design.value, c.cage_b.value, c.cage_a.value});
+        if (ha != by_use.end()) c.half_a = ha->second;
+        if (hb != by_use.end()) c.half_b = hb->second;
+        // One half joint meeting itself on another instance has one geometry for both sides.
+        const bool self = c.half_a.valid() && c.half_a == c.half_b;
         if (!joint_types.empty()) {
           const auto ctx = make_joint_context(dd.cages[a].box, dd.cages[b].box);
           bool any[6] = {false, false, false, false, false, false};
           for (const JointType* t : joint_types) {
             c.allowed_by_type.push_back(ctx ? t->free_directions(*ctx) : std::vector<Direction>{});
+            if (self) {
+              std::vector<Direction>& list = c.allowed_by_type.back();
+              list.erase(std::remove_if(list.begin(), list.end(),
+                                        [&](Direction wa) {
+                                          return !mates_with_itself(*t, *ctx, wa, dd.cages[a].pose, dd.cages[b].pose);
+                                        }),
+                         list.end());
+            }
             for (Direction dir : c.allowed_by_type.back()) any[index(dir)] = true;
           }
           for (Direction dir : kAllDirections)
@@ -250,10 +277,6 @@ JointGraphModel build_joint_graph(const Decomposition& d, const std::vector<Join
           for (Direction dir : kAllDirections)
             if (dir != c.normal) c.allowed.push_back(dir);
         }
-        const auto ha = by_use.find({design.value, c.cage_a.value, c.cage_b.value});
-        const auto hb = by_use.find({design.value, c.cage_b.value, c.cage_a.value});
-        if (ha != by_use.end()) c.half_a = ha->second;
-        if (hb != by_use.end()) c.half_b = hb->second;
         if (!c.half_a.valid() || !c.half_b.valid()) {
           model.unresolved.push_back(std::move(c));
           continue;
@@ -456,9 +479,14 @@ std::vector<std::string> check_joint_graph(const JointGraphModel& model, const D
   for (std::size_t di = 0; di < d.designs.size(); ++di) {
     const DecomposedDesign& dd = d.designs[di];
     const auto in_graph = model.graph.connections_in(DesignId(static_cast<DesignId::value_type>(di)));
-    for (std::size_t a = 0; a < dd.cages.size(); ++a) {
-      for (std::size_t b = a + 1; b < dd.cages.size(); ++b) {
-        if (!face_contact(dd.cages[a].box, dd.cages[b].box)) continue;
+    std::vector<Box> boxes;
+    for (const DecomposedCage& cage : dd.cages) boxes.push_back(cage.box);
+    const std::set<std::pair<CageId, CageId>> plain(dd.plain_contacts.begin(), dd.plain_contacts.end());
+    for (const IndexedContact& contact : face_contacts(boxes)) {
+      const std::size_t a = contact.a, b = contact.b;
+      if (plain.count({CageId(static_cast<CageId::value_type>(a)), CageId(static_cast<CageId::value_type>(b))}))
+        continue;
+      {
         const auto found = std::find_if(in_graph.begin(), in_graph.end(), [&](const HalfJointConnection& c) {
           return (c.instance_a.value == a && c.instance_b.value == b) ||
                  (c.instance_a.value == b && c.instance_b.value == a);

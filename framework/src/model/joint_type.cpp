@@ -130,4 +130,30 @@ void JointType::require_free(const JointContext& ctx, Direction free_of_a, std::
                                 std::string(to_string(ctx.configuration)) + " contact");
 }
 
+bool mates_with_itself(const JointType& type, const JointContext& ctx, Direction free_of_a, const Transform& pose_a,
+                       const Transform& pose_b, Length tolerance) {
+  struct Piece {
+    CutterOp op;
+    Box box;
+  };
+  std::vector<Piece> on_a, on_b;
+  const Transform to_a = pose_a.inverse(), to_b = pose_b.inverse();
+  for (const Cutter& c : type.cutters(ctx, free_of_a))
+    (c.part == JointPart::A ? on_a : on_b).push_back({c.op, (c.part == JointPart::A ? to_a : to_b).apply(c.box)});
+  if (on_a.size() != on_b.size()) return false;
+  const auto close = [&](const Box& x, const Box& y) {
+    for (int ax = 0; ax < 3; ++ax)
+      if (std::abs(x.min[ax] - y.min[ax]) > tolerance || std::abs(x.max[ax] - y.max[ax]) > tolerance) return false;
+    return true;
+  };
+  std::vector<bool> used(on_b.size(), false);
+  for (const Piece& p : on_a) {
+    bool matched = false;
+    for (std::size_t i = 0; i < on_b.size() && !matched; ++i)
+      if (!used[i] && on_b[i].op == p.op && close(on_b[i].box, p.box)) matched = used[i] = true;
+    if (!matched) return false;
+  }
+  return true;
+}
+
 }  // namespace rif

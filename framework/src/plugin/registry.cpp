@@ -31,6 +31,7 @@ std::string_view to_string(PluginKind kind) {
     case PluginKind::Joint: return "joints";
     case PluginKind::Interlocking: return "interlocking";
     case PluginKind::Connection: return "connections";
+    case PluginKind::Generator: return "generators";
     case PluginKind::Exporter: return "exporters";
   }
   return "unknown";

@@ -18,8 +18,8 @@
 ///  4. functional stability: no joint leaves a part free along a direction its rules forbid,
 ///     and, with keys_stay_put, no key can move alone along -z.
 ///
-/// The first failure is the verdict. Blocking graphs here come from the connections alone (every
-/// face contact of a decomposed design is a connection); the general analyzer
+/// The first failure is the verdict. Blocking graphs here come from the connections and the
+/// plain contacts (every face contact of a decomposed design is one or the other); the general analyzer
 /// (rif/analysis/assembly_analysis.hpp) gives the same keys and verdict on the same assembly,
 /// which the tests check. Checks never allocate after the first call on a thread, and the
 /// checker is safe to share between threads.
@@ -177,8 +177,13 @@ class PlanChecker {
     std::vector<std::uint64_t> swept;  // [d][cage][word]: the swept-path rows
     std::vector<std::uint8_t> forbidden;
     bool transposed = true;  // swept[-d] is the transpose of swept[d] (always, for boxes)
-    std::vector<std::uint64_t> joined;  // [d][cage][word]: every connection partner
+    std::vector<std::uint64_t> joined;  // [d][cage][word]: every connection partner, and plain contacts
     bool simple = true;                 // no two connections join the same two cages
+    struct Plain {
+      std::uint32_t a = 0, b = 0;  // cages
+      std::int8_t normal = 0;      // world code, from a to b
+    };
+    std::vector<Plain> plain;  // JointGraphModel::plain: a blocks b along the normal only
   };
 
   const DesignTables& tables(std::size_t design) const;

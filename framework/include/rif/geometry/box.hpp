@@ -2,7 +2,9 @@
 /// @file Axis-aligned boxes with integer corners: cages, parts and joint regions are all boxes.
 
 #include <optional>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "rif/geometry/direction.hpp"
 #include "rif/geometry/vec.hpp"
@@ -50,6 +52,21 @@ struct BoxContact {
 /// The face contact from a to b, if the boxes touch on a patch of positive area and do not
 /// overlap. Boxes that share only an edge or a corner are not in contact.
 std::optional<BoxContact> face_contact(const Box& a, const Box& b);
+
+/// One face contact among a list of boxes: boxes `a` < `b` (positions), as face_contact(a, b).
+struct IndexedContact {
+  /// The box with the smaller position.
+  std::size_t a = 0;
+  /// The other.
+  std::size_t b = 0;
+  /// face_contact(boxes[a], boxes[b]).
+  BoxContact contact;
+};
+
+/// Every face contact among `boxes`, ordered by (a, b): what testing face_contact on every pair
+/// gives, found by matching faces that lie on one plane, so that the cost grows with the
+/// number of boxes times the number of boxes sharing a plane rather than with its square.
+std::vector<IndexedContact> face_contacts(const std::vector<Box>& boxes);
 
 /// True when moving `moving` along d by any positive distance (up to infinity) makes its interior
 /// meet the interior of `obstacle`: the obstacle lies in the swept path.

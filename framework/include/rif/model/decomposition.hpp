@@ -28,6 +28,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rif/geometry/box.hpp"
@@ -82,6 +83,10 @@ struct DecompositionPart {
   /// True for a connector part added by post-processing (option insert_extra_parts) to put an
   /// edge of a parts-graph into a 3-cycle.
   bool extra = false;
+  /// True for a tileable part (rif/model/cupboard.hpp): a design may place it several times,
+  /// and its instances may touch each other (recursive connections). `designs` then lists each
+  /// design once, however many instances it has.
+  bool tileable = false;
   /// The merged joint locations on the part (post-processing), ordered by face then region.
   std::vector<JointLocation> joints;
 };
@@ -169,6 +174,11 @@ struct DecomposedDesign {
   /// The parts-graph edges in no 3- or 4-cycle after post-processing (with inserted extra
   /// parts), sorted by (a, b).
   std::vector<PartsGraphEdge> weak_edges;
+  /// Contacts made without a joint (a board butting against another), as cage pairs (a, b)
+  /// with a < b, sorted: no half joint serves them, and each of the two cages blocks the other
+  /// only from pushing into it. Every other face contact is a joint. Empty for decompositions
+  /// made by decomposers.* (a tiling rule may ask for them, rif/model/cupboard.hpp).
+  std::vector<std::pair<CageId, CageId>> plain_contacts;
   /// The extra parts proposed (inserted or not), one per weak edge found before insertion.
   std::vector<ExtraPartProposal> extra_parts;
   /// The design's C3 of Eq. 2: per input cage, vol(pieces ∩ references) / vol(pieces ∪
@@ -334,7 +344,8 @@ double relative_change(const Box& box, const Box& reference);
 
 /// Everything wrong with `d` as a co-decomposition of `input`, empty when sound:
 /// - each part's cages match it exactly: pose.apply(part box) equals the cage box, the pose's
-///   rotation is among candidate_poses, and each design uses each part at most once;
+///   rotation is among candidate_poses, and each design uses each part at most once (any
+///   number of times for a tileable part);
 /// - every cage is within `alpha` of its reference (resize recomputed from box and reference);
 /// - no two cages of a design overlap;
 /// - every contact of the input is kept: for each input contact (a, b) some piece of a touches

@@ -168,6 +168,10 @@ struct JointGraphModel {
   /// Contacts whose half joint is missing on one side (the decomposition's joint locations do
   /// not cover them); not in `graph`. Empty for a decomposition made by decomposers.*.
   std::vector<DesignConnection> unresolved;
+  /// Per design (indexed by DesignId::value), its plain contacts
+  /// (DecomposedDesign::plain_contacts) ordered by (cage_a, cage_b): boards that butt against
+  /// each other without a joint (half_a and half_b invalid, `allowed` empty); not in `graph`.
+  std::vector<std::vector<DesignConnection>> plain;
   /// The disjoint subgraphs, in HalfJointGraph::subgraphs() order.
   std::vector<JointSubgraph> subgraphs;
   /// Per part (indexed by PartId::value).
@@ -241,7 +245,7 @@ class PoseChangeScorer {
 };
 
 /// The consistency problems of `model` against `d` (empty when fine): every face contact of
-/// every design is a connection of its design in the graph, every half joint is on exactly one
+/// every design is a connection of its design in the graph or one of its plain contacts, every half joint is on exactly one
 /// part and listed by that part, the subgraphs partition the half joints, and every stored
 /// solution satisfies Eq. 3 on every connection.
 std::vector<std::string> check_joint_graph(const JointGraphModel& model, const Decomposition& d);

@@ -16,6 +16,7 @@
 
 #include "rif/geometry/box.hpp"
 #include "rif/geometry/direction.hpp"
+#include "rif/geometry/rotation.hpp"
 #include "rif/model/model.hpp"
 #include "rif/plugin/registry.hpp"
 
@@ -141,6 +142,16 @@ std::optional<EndFace> end_and_face(const JointContext& ctx);
 
 /// The box of `part` in ctx.
 const Box& box_of(const JointContext& ctx, JointPart part);
+
+class JointType;
+
+/// Whether the joint that `type` makes at `ctx` with A's free direction `free_of_a` puts the
+/// same geometry on both parts, each seen in its own frame (`pose_a` and `pose_b` place the two
+/// parts: world = pose * local): the test a half joint that meets itself on another instance of
+/// its part (a recursive connection) must pass, since one half joint has one geometry. Boxes
+/// are compared to within `tolerance` on every coordinate.
+bool mates_with_itself(const JointType& type, const JointContext& ctx, Direction free_of_a, const Transform& pose_a,
+                       const Transform& pose_b, Length tolerance = 2);
 
 /// A joint type: a joints.* plugin (see the file comment). Implementations are stateless apart
 /// from their options, and so safe to call from several threads.

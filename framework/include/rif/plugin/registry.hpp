@@ -35,15 +35,18 @@
 
 namespace rif {
 
-/// The six kinds of plugin, one per folder plugins/<kind>/.
-enum class PluginKind { CageFitter, Decomposer, Joint, Interlocking, Connection, Exporter };
+/// The kinds of plugin, one per folder plugins/<kind>/. Generators are stages that make designs
+/// from parameters (e.g. cupboards from a layout) instead of reading them.
+enum class PluginKind { CageFitter, Decomposer, Joint, Interlocking, Connection, Exporter, Generator };
 
 /// All kinds, in the order above.
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::CageFitter, PluginKind::Decomposer,
                                                  PluginKind::Joint,      PluginKind::Interlocking,
-                                                 PluginKind::Connection, PluginKind::Exporter};
+                                                 PluginKind::Connection, PluginKind::Exporter,
+                                                 PluginKind::Generator};
 
-/// "cage_fitters", "decomposers", "joints", "interlocking", "connections", "exporters": the
+/// "cage_fitters", "decomposers", "joints", "interlocking", "connections", "exporters",
+/// "generators": the
 /// folder names and the `kind` part of "kind.name".
 std::string_view to_string(PluginKind kind);
 /// The kind named by `text` (one of the strings above); nullopt otherwise.

@@ -1,0 +1,22 @@
+# The single-key interlocking box of the paper's section 7 (Fig. 15, left): one cell of tileable
+# boards, made of three unique parts (a shelf used as bottom and top, a side used left and
+# right, a back), locked by one key, the top. The certificate windows are planned with it, so the
+# same three parts also tile into cupboards of any size (README, "Extensible cupboards").
+name: basic_box
+seed: 1
+units: mm
+pipeline:
+  - id: cupboards
+    type: generators.cupboard
+    options:
+      unit: [400, 400]
+      depth: 300
+      thickness: 18
+      designs:
+        - { name: box, layout: ["A"] }
+  - { id: plan, type: interlocking.tiled }
+  - { id: meshes, type: exporters.meshes }
+  - { id: cutlist, type: exporters.cutlist }
+  - { id: instructions, type: exporters.instructions }
+  - { id: export_cages, type: exporters.cages }
+  - { id: report, type: exporters.decomposition }

@@ -87,10 +87,12 @@ std::vector<ConnectionRule> read_rules(const YAML::Node& node, const Registry& r
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node entry = node[i];
     const std::string where = path + ": options.connections[" + std::to_string(i) + "]";
-    YAML::Node type = entry, options;
+    // reset(), not assignment: assigning a YAML::Node writes through to the node it refers to.
+    YAML::Node type, options;
+    type.reset(entry);
     if (entry.IsMap()) {
-      type = entry["type"];
-      options = entry["options"];
+      type.reset(entry["type"]);
+      options.reset(entry["options"]);
       for (const auto& kv : entry) {
         const std::string key = kv.first.Scalar();
         if (key != "type" && key != "options")
@@ -149,7 +151,11 @@ CupboardInput read_cupboard_input(const Cupboard::Options& o, const std::string&
     else if (face != "front")
       diags.error(at, path, "options.open: '" + face + "' is not a face a cell can leave open (front, back)");
   }
+  const std::size_t before_rules = diags.size();
   in.rules = read_rules(o.connections, registry, file, path, diags);
+  // A connection that could not be read is reported once, not again by every layout needing it.
+  const std::vector<ConnectionRule> layout_rules =
+      diags.size() == before_rules ? in.rules : std::vector<ConnectionRule>{side_by_side_rule(), stacked_rule()};
 
   if (!o.designs || !o.designs.IsSequence() || o.designs.size() == 0) {
     diags.error(config::mark_of(o.designs, file), path, "options.designs: expected a non-empty list of {name, layout}");
@@ -186,7 +192,7 @@ CupboardInput read_cupboard_input(const Cupboard::Options& o, const std::string&
                   "row " + std::to_string(at.first + 1) + ", column " + std::to_string(at.second + 1) + ": " + message);
     }
     if (!layout) continue;
-    for (const std::string& p : check_layout(*layout, in.rules))
+    for (const std::string& p : check_layout(*layout, layout_rules))
       diags.error(config::mark_of(entry["layout"], file), where + ".layout", p);
     in.layouts.push_back(std::move(*layout));
   }

@@ -6,6 +6,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <queue>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -108,10 +109,141 @@ namespace {
 
 // The greedy removal of the file comment over removal graphs R(d) (a -> b: b is in the way of a
 // leaving along d), whatever they were made from.
+// The strongly connected components of G(d) restricted to `within` that no edge leaves (sink
+// components), each as its members in increasing order. Tarjan's algorithm without recursion,
+// on the bit rows.
+std::vector<std::vector<std::size_t>> sink_components(const BlockingGraphs& g, Direction d, const PartSet& within,
+                                                      std::size_t n) {
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> order(n, kNone), low(n, 0), component(n, kNone);
+  std::vector<std::size_t> stack, path;
+  std::vector<std::vector<std::size_t>> components;
+  std::vector<bool> on_stack(n, false);
+  // Per part on the search path, the next word and bits of its row still to visit.
+  struct Frame {
+    std::size_t part, word;
+    PartSet::Word bits;
+  };
+  std::vector<Frame> frames;
+  std::size_t counter = 0;
+  const PartSet::Word* in = within.words();
+  const auto open = [&](std::size_t v) {
+    order[v] = low[v] = counter++;
+    stack.push_back(v);
+    on_stack[v] = true;
+    frames.push_back({v, 0, g.row(d, v)[0] & in[0]});
+  };
+  for (std::size_t root = within.first(); root < n; root = within.next(root)) {
+    if (order[root] != kNone) continue;
+    open(root);
+    while (!frames.empty()) {
+      Frame& f = frames.back();
+      while (!f.bits && ++f.word < g.words_per_row()) f.bits = g.row(d, f.part)[f.word] & in[f.word];
+      if (f.bits) {
+        const std::size_t w = f.word * 64 + static_cast<std::size_t>(std::countr_zero(f.bits));
+        f.bits &= f.bits - 1;
+        if (order[w] == kNone) {
+          open(w);
+        } else if (on_stack[w]) {
+          low[f.part] = std::min(low[f.part], order[w]);
+        }
+        continue;
+      }
+      const std::size_t v = f.part;
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().part] = std::min(low[frames.back().part], low[v]);
+      if (low[v] != order[v]) continue;
+      std::vector<std::size_t> members;
+      std::size_t x;
+      do {
+        x = stack.back();
+        stack.pop_back();
+        on_stack[x] = false;
+        component[x] = components.size();
+        members.push_back(x);
+      } while (x != v);
+      std::sort(members.begin(), members.end());
+      components.push_back(std::move(members));
+    }
+  }
+  // A component is a sink when no edge leaves it (within the set).
+  std::vector<std::vector<std::size_t>> sinks;
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    bool leaves = false;
+    for (const std::size_t v : components[c]) {
+      const PartSet::Word* row = g.row(d, v);
+      for (std::size_t w = 0; w < g.words_per_row() && !leaves; ++w)
+        for (PartSet::Word bits = row[w] & in[w]; bits && !leaves; bits &= bits - 1)
+          leaves = component[w * 64 + static_cast<std::size_t>(std::countr_zero(bits))] != c;
+      if (leaves) break;
+    }
+    if (!leaves) sinks.push_back(std::move(components[c]));
+  }
+  return sinks;
+}
+
+// Per part b, the parts a with b in some row of a (what b stands in the way of), each once.
+std::vector<std::vector<std::uint32_t>> blocked_by(const BlockingGraphs& g, std::size_t n) {
+  std::vector<std::vector<std::uint32_t>> out(n);
+  std::vector<std::size_t> last(n, n);  // the a last listed for each b, to list each a once
+  for (std::size_t a = 0; a < n; ++a) {
+    for (Direction d : kAllDirections) {
+      const PartSet::Word* row = g.row(d, a);
+      for (std::size_t w = 0; w < g.words_per_row(); ++w) {
+        for (PartSet::Word bits = row[w]; bits; bits &= bits - 1) {
+          const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+          if (last[b] == a) continue;
+          last[b] = a;
+          out[b].push_back(static_cast<std::uint32_t>(a));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The parts of a set worth testing for a move alone: every part at first, then only those a
+// removal may have freed (the removed parts stood in their way); a part tested and found held
+// stays out until then. Taken lowest index first, so the part chosen is the lowest-index part
+// that can leave alone, as a scan of the whole set would choose it.
+class Candidates {
+ public:
+  explicit Candidates(std::size_t n) : queued_(n, false) {}
+  void add(std::size_t i) {
+    if (queued_[i]) return;
+    queued_[i] = true;
+    heap_.push(i);
+  }
+  void add_all(const PartSet& set) {
+    for (std::size_t i = set.first(); i < set.universe(); i = set.next(i)) add(i);
+  }
+  bool empty() const { return heap_.empty(); }
+  std::size_t pop() {
+    const std::size_t i = heap_.top();
+    heap_.pop();
+    queued_[i] = false;
+    return i;
+  }
+  void clear() {
+    while (!heap_.empty()) pop();
+  }
+
+ private:
+  std::vector<bool> queued_;
+  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> heap_;
+};
+
 DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
   DisassemblyPlan plan;
   PartSet remaining = PartSet::full(n);
   plan.states = 1;
+  const std::vector<std::vector<std::uint32_t>> freed_by = blocked_by(g, n);
+  Candidates candidates(n);
+  candidates.add_all(remaining);
+  const auto taken_out = [&](std::size_t p) {
+    for (const std::uint32_t a : freed_by[p])
+      if (remaining.contains(a)) candidates.add(a);
+  };
   // A group that slides out whole must then come apart too, so each one taken out is put aside
   // and taken apart after the rest (the moves that separate it come after the move that took
   // it out). Removing a group never adds an obstacle, so whatever is removable now stays
@@ -123,12 +255,16 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
       if (pending.empty()) break;
       remaining = pending.back();
       pending.pop_back();
+      candidates.clear();
+      candidates.add_all(remaining);
       continue;
     }
     // A single part with nothing of the rest in its way is the common case; finding one costs a
     // row test, while group closures below cost a search per part and direction.
     std::optional<std::pair<std::size_t, Direction>> single;
-    for (std::size_t i = remaining.first(); i < n && !single; i = remaining.next(i)) {
+    while (!single && !candidates.empty()) {
+      const std::size_t i = candidates.pop();
+      if (!remaining.contains(i)) continue;
       for (Direction d : kAllDirections) {
         if (!row_meets(g, d, i, remaining)) {
           single.emplace(i, d);
@@ -139,17 +275,27 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
     if (single) {
       plan.moves.push_back({{single->first}, single->second, std::nullopt});
       remaining.erase(single->first);
+      taken_out(single->first);
       ++plan.states;
       continue;
     }
+    // The smallest group that can move: a sink component of some G(d) on the rest (the least
+    // closed set holding a part is all it reaches, least for a part of a sink component), the
+    // one with the lowest part, then the first direction, among equals: the group a search from
+    // every part along every direction would find first.
     std::optional<std::pair<PartSet, Direction>> best;
-    PartSet group(n);
-    std::vector<std::size_t> stack;
-    for (std::size_t i = remaining.first(); i < n; i = remaining.next(i)) {
-      for (Direction d : kAllDirections) {
-        closure_within(g, d, i, remaining, group, stack);
-        if (group == remaining) continue;
-        if (!best || group.count() < best->first.count()) best.emplace(group, d);
+    std::size_t best_low = n;
+    for (Direction d : kAllDirections) {
+      for (std::vector<std::size_t>& members : sink_components(g, d, remaining, n)) {
+        if (members.size() == remaining.count()) continue;
+        const std::size_t low = members.front();
+        if (best && (members.size() > best->first.count() ||
+                     (members.size() == best->first.count() && low >= best_low)))
+          continue;
+        PartSet group(n);
+        for (const std::size_t m : members) group.insert(m);
+        best.emplace(std::move(group), d);
+        best_low = low;
       }
     }
     if (!best) {
@@ -159,6 +305,7 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
     }
     plan.moves.push_back({best->first.members(), best->second, std::nullopt});
     remaining -= best->first;
+    for (const std::size_t p : best->first.members()) taken_out(p);
     pending.push_back(best->first);
     ++plan.states;
   }

@@ -516,9 +516,10 @@ std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<s
     for (std::size_t i = 0; i < rows[r].size(); ++i) {
       const char ch = rows[r][i];
       if (ch == ' ' || ch == '\t' || ch == '\r') continue;
-      if (ch != '.' && !std::isalnum(static_cast<unsigned char>(ch))) {
+      if (ch != '.' && ch != '+' && !std::isalnum(static_cast<unsigned char>(ch))) {
         problems.push_back({{static_cast<int>(r), static_cast<int>(i)},
-                            std::string("'") + ch + "' is not a cell name (letters and digits) or '.' (empty)"});
+                            std::string("'") + ch +
+                                "' is not a cell name (letters and digits), '+' (a unit cell of its own) or '.' (empty)"});
         continue;
       }
       units.emplace_back(ch, static_cast<int>(i));
@@ -540,9 +541,16 @@ std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<s
   const int height = static_cast<int>(grid.size()), width = static_cast<int>(grid[0].size());
   // Each name's bounding rectangle must be filled by it alone.
   std::map<char, std::tuple<int, int, int, int>> extent;  // min col, max col, min row, max row (rows from the top)
+  CupboardLayout out;
+  out.name = std::move(name);
   for (int r = 0; r < height; ++r)
     for (int c = 0; c < width; ++c) {
       const char ch = grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].first;
+      if (ch == '+') {
+        const int row = height - 1 - r;
+        out.cells.push_back({"c" + std::to_string(c) + "r" + std::to_string(row), c, row, 1, 1});
+        continue;
+      }
       if (ch == '.') continue;
       auto [it, fresh] = extent.try_emplace(ch, c, c, r, r);
       if (!fresh) {
@@ -553,8 +561,6 @@ std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<s
         r1 = std::max(r1, r);
       }
     }
-  CupboardLayout out;
-  out.name = std::move(name);
   for (const auto& [ch, e] : extent) {
     const auto [c0, c1, r0, r1] = e;
     bool filled = true;

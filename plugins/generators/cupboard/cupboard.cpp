@@ -31,8 +31,9 @@ const config::Schema<Cupboard::Options>& Cupboard::schema() {
             "recursive connections allowed: connections.* plugins, by name or {type, options} (default: "
             "connections.side_by_side and connections.stacked)");
     s.field("designs", &Options::designs,
-            "the designs: a list of {name, layout}; a layout is a list of rows (top row first) or a block of "
-            "text, each character a unit cell named by it ('.' empty), a cell a filled rectangle");
+            "the designs: a list of {name, layout} or {name, grid: [columns, rows]}; a layout is a list of rows "
+            "(top row first) or a block of text, each letter or digit a unit of the cell it names (a cell is a "
+            "filled rectangle), '+' a unit cell of its own, '.' empty");
     s.field("certify", &Options::certify,
             "also plan the windows that certify every rectangular grid of unit cells (when the layouts use "
             "unit cells)");

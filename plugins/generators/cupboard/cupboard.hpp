@@ -2,8 +2,8 @@
 /// @file `generators.cupboard`: cupboards built from tileable boards (paper section 7, Figs. 14
 /// and 15; rif/model/cupboard.hpp has the boards and how they meet). Each design is a layout: a
 /// grid of cells drawn as rows of characters, top row first, a cell being a filled rectangle of
-/// one character (it may span several unit cells: the hierarchical, expanded parts), '.' an
-/// empty unit. Several layouts in one stage are several designs of one reconfigurable set: the
+/// one character (it may span several unit cells: the hierarchical, expanded parts), '+' a unit
+/// cell of its own and '.' an empty unit; or `grid: [columns, rows]`, a rectangle of unit cells. Several layouts in one stage are several designs of one reconfigurable set: the
 /// same parts build all of them. Provides "cages" (the boards of each layout), "decomposition"
 /// (the common parts, tileable, with every joint location their tilings need) and
 /// "tiling_windows". With `certify` (the default) and when the layouts use unit cells, the set
@@ -60,7 +60,8 @@ class Cupboard : public pipeline::Stage {
     /// The recursive connections allowed (connections.* plugins, by name, or maps
     /// {type: ..., options: {...}}).
     YAML::Node connections;
-    /// The designs: a list of {name, layout}, the layout a list of rows or one block of text.
+    /// The designs: a list of {name, layout} (the layout a list of rows or one block of text) or
+    /// {name, grid: [columns, rows]}.
     YAML::Node designs;
     /// Also certify every rectangular grid of unit cells (tiling_windows), when the layouts use
     /// unit cells.

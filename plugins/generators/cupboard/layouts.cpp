@@ -164,14 +164,14 @@ CupboardInput read_cupboard_input(const Cupboard::Options& o, const std::string&
   for (std::size_t i = 0; i < o.designs.size(); ++i) {
     const YAML::Node entry = o.designs[i];
     const std::string where = path + ": options.designs[" + std::to_string(i) + "]";
-    if (!entry.IsMap() || !entry["name"] || !entry["name"].IsScalar() || !entry["layout"]) {
-      diags.error(config::mark_of(entry, file), where, "expected {name: ..., layout: ...}");
+    if (!entry.IsMap() || !entry["name"] || !entry["name"].IsScalar() || (!entry["layout"] == !entry["grid"])) {
+      diags.error(config::mark_of(entry, file), where, "expected {name: ..., layout: ...} or {name: ..., grid: [columns, rows]}");
       continue;
     }
     for (const auto& kv : entry) {
       const std::string key = kv.first.Scalar();
-      if (key != "name" && key != "layout")
-        diags.error(config::mark_of(kv.first, file), where, "unknown key '" + key + "' (expected name, layout)");
+      if (key != "name" && key != "layout" && key != "grid")
+        diags.error(config::mark_of(kv.first, file), where, "unknown key '" + key + "' (expected name, layout or grid)");
     }
     const std::string name = entry["name"].Scalar();
     if (o.certify)
@@ -181,6 +181,27 @@ CupboardInput read_cupboard_input(const Cupboard::Options& o, const std::string&
                       name + " names a certificate window of the set; choose another name or set certify: false");
     for (const CupboardLayout& l : in.layouts)
       if (l.name == name) diags.error(config::mark_of(entry["name"], file), where, "a design named " + name + " is given twice");
+    if (const YAML::Node g = entry["grid"]) {
+      const auto count = [&](std::size_t k) -> int {
+        if (!g.IsSequence() || g.size() != 2 || !g[k].IsScalar()) return 0;
+        try {
+          const int v = std::stoi(g[k].Scalar());
+          return std::to_string(v) == g[k].Scalar() && v >= 1 && v <= 1000 ? v : 0;
+        } catch (const std::exception&) {
+          return 0;
+        }
+      };
+      const int columns = count(0), rows = count(1);
+      if (columns == 0 || rows == 0) {
+        diags.error(config::mark_of(g, file), where + ".grid", "expected [columns, rows], whole numbers from 1 to 1000");
+        continue;
+      }
+      CupboardLayout grid = grid_layout(name, columns, rows);
+      for (const std::string& p : check_layout(grid, layout_rules))
+        diags.error(config::mark_of(g, file), where + ".grid", p);
+      in.layouts.push_back(std::move(grid));
+      continue;
+    }
     const auto rows = layout_rows(entry["layout"], file, where + ".layout", diags);
     if (!rows) continue;
     std::vector<std::pair<std::pair<int, int>, std::string>> problems;

@@ -192,9 +192,10 @@ TiledCupboards make_cupboards(const CupboardUnit& unit, const std::vector<Cupboa
                               const std::vector<ConnectionRule>& rules,
                               const std::vector<CupboardLayout>& windows = {});
 
-/// Reads a layout drawn as rows of characters, top row first: each character not '.' is a unit
-/// cell of the cell it names, a cell's characters must form a filled rectangle, '.' is an empty
-/// unit, and spaces and tabs are ignored. Cell names are letters and digits. Problems go to
+/// Reads a layout drawn as rows of characters, top row first: each letter or digit is a unit of
+/// the cell it names, and a cell's characters must form a filled rectangle; '+' is a unit cell of
+/// its own (named "c<column>r<row>" like grid_layout's, so that large grids need no names); '.'
+/// is an empty unit; spaces and tabs are ignored. Problems go to
 /// `problems` as (row, column, message), row and column 0-based in the text as given (column
 /// counting characters); nothing is returned when there is one.
 std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<std::string>& rows,

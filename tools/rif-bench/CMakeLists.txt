@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(rif-bench rif_bench.cpp decomposition_bench.cpp fitters_bench.cpp baselines_bench.cpp solids_bench.cpp co_construction_bench.cpp)
+add_executable(rif-bench rif_bench.cpp decomposition_bench.cpp fitters_bench.cpp baselines_bench.cpp solids_bench.cpp co_construction_bench.cpp cupboard_bench.cpp)
 # fitters_bench.cpp runs every registered mesh cage fitter on configs/designs/*.obj (it uses the
 # rif_plugins, include and RIF_SOURCE_DIR settings below as well).
 target_link_libraries(rif-bench PRIVATE rif_framework benchmark::benchmark)

@@ -34,12 +34,15 @@ namespace {
 BlockingGraphs removal_graphs(const Assembly& assembly) {
   const std::size_t n = assembly.parts.size();
   BlockingGraphs g(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t b = a + 1; b < n; ++b) {
-      for (Direction d : {Direction::PosX, Direction::PosY, Direction::PosZ}) {
-        if (in_swept_path(assembly.parts[a].box, d, assembly.parts[b].box)) g.add_block(a, b, d);
-        if (in_swept_path(assembly.parts[a].box, opposite(d), assembly.parts[b].box)) g.add_block(a, b, opposite(d));
-      }
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (const AssemblyPart& p : assembly.parts) boxes.push_back(p.box);
+  // Only boxes whose projections along an axis overlap can be in each other's way along it.
+  for (int ax = 0; ax < 3; ++ax) {
+    const Direction d = make_direction(ax, 1);
+    for (const auto& [a, b] : overlapping_projections(boxes, ax)) {
+      if (in_swept_path(boxes[a], d, boxes[b])) g.add_block(a, b, d);
+      if (in_swept_path(boxes[a], opposite(d), boxes[b])) g.add_block(a, b, opposite(d));
     }
   }
   for (const AssemblyJoint& j : assembly.joints) g.add_joint(j.a, j.b, j.free_direction_of_a);

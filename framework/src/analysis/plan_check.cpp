@@ -339,12 +339,15 @@ PlanChecker::PlanChecker(const Decomposition& d, const JointGraphModel& model, P
     t.words = std::max<std::size_t>(1, (t.n + 63) / 64);
     t.incident.resize(t.n);
     t.swept.assign(6 * t.n * t.words, 0);
-    for (std::size_t a = 0; a < t.n; ++a) {
-      for (std::size_t b = 0; b < t.n; ++b) {
-        if (a == b) continue;
-        for (Direction dir : kAllDirections)
-          if (in_swept_path(dd.cages[a].box, dir, dd.cages[b].box))
-            set_bit(t.swept.data() + (index(dir) * t.n + a) * t.words, b);
+    std::vector<Box> boxes;
+    boxes.reserve(t.n);
+    for (const DecomposedCage& c : dd.cages) boxes.push_back(c.box);
+    for (int ax = 0; ax < 3; ++ax) {
+      for (const auto& [a, b] : overlapping_projections(boxes, ax)) {
+        for (const Direction dir : {make_direction(ax, 1), make_direction(ax, -1)}) {
+          if (in_swept_path(boxes[a], dir, boxes[b])) set_bit(t.swept.data() + (index(dir) * t.n + a) * t.words, b);
+          if (in_swept_path(boxes[b], dir, boxes[a])) set_bit(t.swept.data() + (index(dir) * t.n + b) * t.words, a);
+        }
       }
     }
     // Swept paths are symmetric (b lies ahead of a along d exactly when a lies ahead of b along

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 #include "rif/geometry/box.hpp"
 #include "rif/geometry/direction.hpp"
@@ -122,6 +123,54 @@ std::vector<IndexedContact> face_contacts(const std::vector<Box>& boxes) {
   std::sort(out.begin(), out.end(), [](const IndexedContact& x, const IndexedContact& y) {
     return x.a != y.a ? x.a < y.a : x.b < y.b;
   });
+  return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> overlapping_projections(const std::vector<Box>& boxes, int axis) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  if (boxes.size() < 2) return out;
+  const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
+  // Cells about as large as a typical box (the median extent), so that a box covers few cells.
+  const auto median_extent = [&](int ax) {
+    std::vector<Length> e;
+    e.reserve(boxes.size());
+    for (const Box& b : boxes) e.push_back(b.max[ax] - b.min[ax]);
+    std::nth_element(e.begin(), e.begin() + static_cast<std::ptrdiff_t>(e.size() / 2), e.end());
+    return std::max<Length>(1, e[e.size() / 2]);
+  };
+  const Length cu = median_extent(u), cv = median_extent(v);
+  const auto cell = [](Length x, Length size) { return x >= 0 ? x / size : -((-x + size - 1) / size); };
+  // (cell u, cell v, box) for every cell a box's projection covers; a pair is listed from the
+  // one cell holding the lower corner of the two projections' overlap, so that it comes once.
+  struct Entry {
+    Length cu, cv;
+    std::size_t box;
+    bool operator<(const Entry& o) const { return std::tie(cu, cv, box) < std::tie(o.cu, o.cv, o.box); }
+  };
+  std::vector<Entry> entries;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const Box& b = boxes[i];
+    if (b.max[u] <= b.min[u] || b.max[v] <= b.min[v]) continue;
+    for (Length x = cell(b.min[u], cu); x <= cell(b.max[u] - 1, cu); ++x)
+      for (Length y = cell(b.min[v], cv); y <= cell(b.max[v] - 1, cv); ++y) entries.push_back({x, y, i});
+  }
+  std::sort(entries.begin(), entries.end());
+  for (std::size_t s = 0; s < entries.size();) {
+    std::size_t e = s;
+    while (e < entries.size() && entries[e].cu == entries[s].cu && entries[e].cv == entries[s].cv) ++e;
+    for (std::size_t i = s; i < e; ++i) {
+      const Box& a = boxes[entries[i].box];
+      for (std::size_t j = i + 1; j < e; ++j) {
+        const Box& b = boxes[entries[j].box];
+        const Length lu = std::max(a.min[u], b.min[u]), lv = std::max(a.min[v], b.min[v]);
+        if (lu >= std::min(a.max[u], b.max[u]) || lv >= std::min(a.max[v], b.max[v])) continue;
+        if (cell(lu, cu) != entries[s].cu || cell(lv, cv) != entries[s].cv) continue;
+        out.emplace_back(entries[i].box, entries[j].box);
+      }
+    }
+    s = e;
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 

@@ -60,14 +60,8 @@ PartsGraph& PartsGraph::operator=(PartsGraph&& other) noexcept = default;
 PartsGraph PartsGraph::from_boxes(const std::vector<Box>& boxes) {
   PartsGraph graph;
   for (const Box& b : boxes) graph.add_node(b);
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
-      if (auto contact = face_contact(boxes[i], boxes[j])) {
-        graph.add_edge(CageId(static_cast<CageId::value_type>(i)),
-                       CageId(static_cast<CageId::value_type>(j)), *contact);
-      }
-    }
-  }
+  for (const IndexedContact& c : face_contacts(boxes))
+    graph.add_edge(CageId(static_cast<CageId::value_type>(c.a)), CageId(static_cast<CageId::value_type>(c.b)), c.contact);
   return graph;
 }
 

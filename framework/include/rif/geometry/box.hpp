@@ -4,6 +4,7 @@
 #include <optional>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rif/geometry/direction.hpp"
@@ -67,6 +68,13 @@ struct IndexedContact {
 /// gives, found by matching faces that lie on one plane, so that the cost grows with the
 /// number of boxes times the number of boxes sharing a plane rather than with its square.
 std::vector<IndexedContact> face_contacts(const std::vector<Box>& boxes);
+
+/// Every pair (a, b), a < b by position, of `boxes` whose projections along `axis` (0, 1, 2)
+/// share interior points: the pairs where one box may lie in the other's swept path along +axis
+/// or -axis (in_swept_path is false for every other pair). Ordered by (a, b). Found through a
+/// grid over the other two axes, so that the cost grows with the pairs found rather than with
+/// the square of the number of boxes.
+std::vector<std::pair<std::size_t, std::size_t>> overlapping_projections(const std::vector<Box>& boxes, int axis);
 
 /// True when moving `moving` along d by any positive distance (up to infinity) makes its interior
 /// meet the interior of `obstacle`: the obstacle lies in the swept path.

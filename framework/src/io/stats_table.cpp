@@ -77,6 +77,44 @@ const PaperExperiment* find_paper_experiment(std::string_view name, const std::v
   return nullptr;
 }
 
+namespace {
+
+// The paper's figures for its tiled results (section 7): the basic box of Fig. 15 (left) and the
+// ARMOIRE of Fig. 15 (right); 0 where the paper gives none.
+struct PaperTiledDesign {
+  const char* design;
+  std::size_t parts, unique_parts, keys;
+};
+constexpr PaperTiledDesign kPaperTiled[] = {{"box", 0, 3, 1}, {"armoire", 65, 7, 3}};
+
+// For a set of tileable parts (cupboards), per design: its placed parts, the unique parts they
+// are instances of, and its keys, beside the paper's section 7 figures where it has them.
+std::string tileable_section(const JointPlan& plan) {
+  const Decomposition& d = plan.decomposition;
+  if (std::none_of(d.parts.begin(), d.parts.end(), [](const DecompositionPart& p) { return p.tileable; })) return "";
+  std::string out =
+      "\nTileable parts (paper section 7): placed parts, the unique parts they are instances of, and keys per "
+      "design; the paper's figures for its basic box (Fig. 15, left) and ARMOIRE (Fig. 15, right) beside.\n\n"
+      "| design | placed | unique | #K | paper placed | paper unique | paper #K |\n"
+      "|---|---:|---:|---:|---:|---:|---:|\n";
+  const auto figure = [](std::size_t v) { return v ? std::to_string(v) : std::string("-"); };
+  for (std::size_t di = 0; di < plan.designs.size() && di < d.designs.size(); ++di) {
+    std::vector<bool> used(d.parts.size(), false);
+    for (const DecomposedCage& c : d.designs[di].cages) used[c.part.value] = true;
+    const auto unique = static_cast<std::size_t>(std::count(used.begin(), used.end(), true));
+    out += "| " + plan.designs[di].design + " | " + std::to_string(d.designs[di].cages.size()) + " | " +
+           std::to_string(unique) + " | " + std::to_string(plan.designs[di].keys.size()) + " |";
+    const auto* paper = std::find_if(std::begin(kPaperTiled), std::end(kPaperTiled),
+                                     [&](const PaperTiledDesign& p) { return plan.designs[di].design == p.design; });
+    out += paper != std::end(kPaperTiled)
+               ? " " + figure(paper->parts) + " | " + figure(paper->unique_parts) + " | " + figure(paper->keys) + " |\n"
+               : " - | - | - |\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::StageTiming>& timings,
                            const std::string& experiment_name) {
   std::vector<std::string> names;
@@ -130,6 +168,7 @@ std::string stats_markdown(const JointPlan& plan, const std::vector<pipeline::St
     const std::string count = tests ? " (" + std::to_string(n) + (n == 1 ? " plan)" : " plans)") : "";
     line("of which plans judged by their solids (s)" + count, seconds_text(*geometry, 3), paper ? "-" : "");
   }
+  out += tileable_section(plan);
   return out;
 }
 

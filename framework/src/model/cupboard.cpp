@@ -203,39 +203,44 @@ Vec3i part_size(const CupboardUnit& u, const PartKey& k) {
   return {};
 }
 
-// Poses, joint locations and the parts list of the designs (built with one part numbering).
-void finish(const CupboardUnit& unit, std::vector<DecomposedDesign>& designs,
-            const std::vector<std::vector<CupboardBoard>>& boards, const std::vector<PartKey>& keys,
-            Decomposition& out) {
-  // Parts numbered in the order of first use: by design, then cage.
-  std::vector<std::uint32_t> order;
+// The parts, numbered in the order of first use (by design, then cage), and per part key its
+// new id.
+std::vector<PartId> number_parts(const CupboardUnit& unit, const std::vector<DecomposedDesign>& designs,
+                                 const std::vector<PartKey>& keys, std::vector<DecompositionPart>& parts) {
+  std::vector<PartId> renumber(keys.size());
   std::vector<bool> named(keys.size(), false);
   for (const DecomposedDesign& dd : designs)
-    for (const DecomposedCage& c : dd.cages)
-      if (!named[c.part.value]) {
-        named[c.part.value] = true;
-        order.push_back(c.part.value);
-      }
-  std::vector<PartId> renumber(keys.size());
-  out.parts.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    renumber[order[i]] = PartId(static_cast<PartId::value_type>(i));
-    DecompositionPart& p = out.parts[i];
-    p.id = PartId(static_cast<PartId::value_type>(i));
-    p.name = "P" + std::to_string(i + 1);
-    p.size = part_size(unit, keys[order[i]]);
-    p.tileable = true;
-  }
+    for (const DecomposedCage& c : dd.cages) {
+      if (named[c.part.value]) continue;
+      named[c.part.value] = true;
+      const PartId id(static_cast<PartId::value_type>(parts.size()));
+      renumber[c.part.value] = id;
+      DecompositionPart p;
+      p.id = id;
+      p.name = "P" + std::to_string(parts.size() + 1);
+      p.size = part_size(unit, keys[c.part.value]);
+      p.tileable = true;
+      parts.push_back(std::move(p));
+    }
+  return renumber;
+}
+
+// Each cage's part (renumbered) and its pose on the cage, with the candidate poses.
+void place_parts(std::vector<DecomposedDesign>& designs, const std::vector<std::vector<CupboardBoard>>& boards,
+                 const std::vector<PartId>& renumber, const std::vector<DecompositionPart>& parts) {
   for (std::size_t di = 0; di < designs.size(); ++di) {
     for (DecomposedCage& c : designs[di].cages) {
       c.part = renumber[c.part.value];
-      const Vec3i size = out.parts[c.part.value].size;
+      const Vec3i size = parts[c.part.value].size;
       c.pose = pose_onto(pose_rotation(boards[di][c.id.value].role), size, c.box);
       c.candidate_poses = candidate_poses(size, c.box.size());
     }
   }
-  // Joint locations from every jointed contact of every design, merged where instances share a
-  // place on their part; uses in (design, cage, neighbour) order, as they are found.
+}
+
+// Joint locations from every jointed contact of every design, merged where instances share a
+// place on their part; uses in (design, cage, neighbour) order.
+std::map<LocationKey, JointLocation> shared_locations(const std::vector<DecomposedDesign>& designs) {
   std::map<LocationKey, JointLocation> locations;
   for (std::size_t di = 0; di < designs.size(); ++di) {
     const DecomposedDesign& dd = designs[di];
@@ -260,12 +265,37 @@ void finish(const CupboardUnit& unit, std::vector<DecomposedDesign>& designs,
       }
     }
   }
-  for (auto& [key, loc] : locations) {
+  for (auto& [key, loc] : locations)
     std::sort(loc.uses.begin(), loc.uses.end(), [](const JointLocation::Use& x, const JointLocation::Use& y) {
       return std::tie(x.design, x.cage, x.neighbour) < std::tie(y.design, y.cage, y.neighbour);
     });
-    out.parts[key.part].joints.push_back(std::move(loc));
+  return locations;
+}
+
+// The report numbers: common parts, correspondences (pairs of cages of different designs filled
+// by one part) and C3.
+void count_stats(Decomposition& d) {
+  d.stats.common_parts = d.parts.size();
+  std::vector<std::size_t> total(d.parts.size(), 0), same(d.parts.size(), 0);
+  for (const DecomposedDesign& dd : d.designs) {
+    std::vector<std::size_t> here(d.parts.size(), 0);
+    for (const DecomposedCage& c : dd.cages) ++here[c.part.value];
+    for (std::size_t p = 0; p < here.size(); ++p) {
+      total[p] += here[p];
+      same[p] += here[p] * here[p];
+    }
+    d.stats.c3 += dd.c3;
   }
+  for (std::size_t p = 0; p < total.size(); ++p) d.stats.correspondences += (total[p] * total[p] - same[p]) / 2;
+}
+
+// The decomposition of designs built with one part numbering (`keys`).
+void finish(const CupboardUnit& unit, std::vector<DecomposedDesign>& designs,
+            const std::vector<std::vector<CupboardBoard>>& boards, const std::vector<PartKey>& keys,
+            Decomposition& out) {
+  const std::vector<PartId> renumber = number_parts(unit, designs, keys, out.parts);
+  place_parts(designs, boards, renumber, out.parts);
+  for (auto& [key, loc] : shared_locations(designs)) out.parts[key.part].joints.push_back(std::move(loc));
   for (std::size_t di = 0; di < designs.size(); ++di) {
     const DesignId id(static_cast<DesignId::value_type>(di));
     for (const DecomposedCage& c : designs[di].cages) {
@@ -275,19 +305,7 @@ void finish(const CupboardUnit& unit, std::vector<DecomposedDesign>& designs,
     designs[di].refresh_parts_graph();
     out.designs.push_back(std::move(designs[di]));
   }
-  out.stats.common_parts = out.parts.size();
-  // Correspondences: pairs of cages of different designs filled by one part.
-  for (const DecompositionPart& p : out.parts) {
-    std::size_t total = 0, same = 0;
-    for (const DecomposedDesign& dd : out.designs) {
-      std::size_t n = 0;
-      for (const DecomposedCage& c : dd.cages) n += c.part == p.id ? 1 : 0;
-      total += n;
-      same += n * n;
-    }
-    out.stats.correspondences += (total * total - same) / 2;
-  }
-  for (const DecomposedDesign& dd : out.designs) out.stats.c3 += dd.c3;
+  count_stats(out);
 }
 
 }  // namespace
@@ -402,28 +420,27 @@ std::vector<std::string> check_unit(const CupboardUnit& u) {
   return problems;
 }
 
-std::vector<std::string> check_layout(const CupboardLayout& layout, const std::vector<ConnectionRule>& rules) {
-  std::vector<std::string> problems;
-  const std::string where = "cupboard '" + layout.name + "': ";
-  if (layout.cells.empty()) {
-    problems.push_back(where + "the layout has no cell");
-    return problems;
-  }
-  const std::vector<CupboardCell> cells = ordered_cells(layout);
+namespace {
+
+// Names, grid positions and overlaps: what must hold before anything else can be asked.
+void check_cells(const std::vector<CupboardCell>& cells, const std::string& where, std::vector<std::string>& problems) {
   std::set<std::string> names;
   for (const CupboardCell& c : cells) {
     if (c.columns < 1 || c.rows < 1 || c.column < 0 || c.row < 0)
       problems.push_back(where + "cell " + c.name + " is not on the grid");
     if (!names.insert(c.name).second) problems.push_back(where + "two cells are named " + c.name);
   }
-  if (!problems.empty()) return problems;
+  if (!problems.empty()) return;
   for (std::size_t a = 0; a < cells.size(); ++a)
     for (std::size_t b = a + 1; b < cells.size(); ++b)
       if (overlap(left_of(cells[a]), right_of(cells[a]), left_of(cells[b]), right_of(cells[b])) &&
           overlap(bottom_of(cells[a]), top_of(cells[a]), bottom_of(cells[b]), top_of(cells[b])))
         problems.push_back(where + "cells " + cells[a].name + " and " + cells[b].name + " overlap");
-  if (!problems.empty()) return problems;
-  // Support: every unit column under a cell is the top of some cell.
+}
+
+// Every unit column under a cell is the top of some cell.
+void check_support(const std::vector<CupboardCell>& cells, const std::string& where,
+                   std::vector<std::string>& problems) {
   for (const CupboardCell& c : cells) {
     if (c.row == 0) continue;
     for (int k = left_of(c); k < right_of(c); ++k) {
@@ -436,8 +453,13 @@ std::vector<std::string> check_layout(const CupboardLayout& layout, const std::v
       }
     }
   }
+}
+
+// Every cell reaches every other through side-by-side or stacked neighbours, and each way cells
+// meet has a rule.
+void check_joined(const std::vector<CupboardCell>& cells, const std::vector<ConnectionRule>& rules,
+                  const std::string& where, std::vector<std::string>& problems) {
   const Adjacency adj = adjacency(cells);
-  // Joined: every cell reaches every other through side-by-side or stacked neighbours.
   std::vector<std::size_t> group(cells.size());
   for (std::size_t i = 0; i < cells.size(); ++i) group[i] = i;
   const auto root = [&](std::size_t i) {
@@ -462,6 +484,22 @@ std::vector<std::string> check_layout(const CupboardLayout& layout, const std::v
     problems.push_back(where + "cells " + cells[a].name + " and " + cells[b].name +
                        " are stacked, but no connection joins stacked cells (add connections.stacked)");
   }
+}
+
+}  // namespace
+
+std::vector<std::string> check_layout(const CupboardLayout& layout, const std::vector<ConnectionRule>& rules) {
+  std::vector<std::string> problems;
+  const std::string where = "cupboard '" + layout.name + "': ";
+  if (layout.cells.empty()) {
+    problems.push_back(where + "the layout has no cell");
+    return problems;
+  }
+  const std::vector<CupboardCell> cells = ordered_cells(layout);
+  check_cells(cells, where, problems);
+  if (!problems.empty()) return problems;
+  check_support(cells, where, problems);
+  check_joined(cells, rules, where, problems);
   return problems;
 }
 
@@ -505,12 +543,19 @@ TiledCupboards make_cupboards(const CupboardUnit& unit, const std::vector<Cupboa
   return out;
 }
 
-std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<std::string>& rows,
-                                           std::vector<std::pair<std::pair<int, int>, std::string>>& problems) {
-  const std::size_t before = problems.size();
-  // Unit columns of each row: the characters that are not blanks, with their text columns.
-  std::vector<std::vector<std::pair<char, int>>> grid;
-  std::vector<int> text_row;  // per grid row, its row in `rows`
+namespace {
+
+using LayoutProblems = std::vector<std::pair<std::pair<int, int>, std::string>>;
+
+// The units of a drawn layout: per non-blank row, its unit characters with their text columns,
+// and the row's index in the text.
+struct UnitGrid {
+  std::vector<std::vector<std::pair<char, int>>> rows;
+  std::vector<int> text_row;
+};
+
+UnitGrid read_units(const std::vector<std::string>& rows, LayoutProblems& problems) {
+  UnitGrid grid;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<std::pair<char, int>> units;
     for (std::size_t i = 0; i < rows[r].size(); ++i) {
@@ -524,58 +569,59 @@ std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<s
       }
       units.emplace_back(ch, static_cast<int>(i));
     }
-    if (!units.empty()) {
-      grid.push_back(std::move(units));
-      text_row.push_back(static_cast<int>(r));
-    }
+    if (units.empty()) continue;
+    grid.rows.push_back(std::move(units));
+    grid.text_row.push_back(static_cast<int>(r));
   }
-  if (grid.empty()) {
-    problems.push_back({{0, 0}, "the layout has no row"});
-    return std::nullopt;
-  }
-  for (std::size_t r = 1; r < grid.size(); ++r)
-    if (grid[r].size() != grid[0].size())
-      problems.push_back({{text_row[r], 0}, "this row has " + std::to_string(grid[r].size()) +
-                                                        " units, the first has " + std::to_string(grid[0].size())});
-  if (problems.size() != before) return std::nullopt;
-  const int height = static_cast<int>(grid.size()), width = static_cast<int>(grid[0].size());
-  // Each name's bounding rectangle must be filled by it alone.
-  std::map<char, std::tuple<int, int, int, int>> extent;  // min col, max col, min row, max row (rows from the top)
-  CupboardLayout out;
-  out.name = std::move(name);
+  if (grid.rows.empty()) problems.push_back({{0, 0}, "the layout has no row"});
+  for (std::size_t r = 1; r < grid.rows.size(); ++r)
+    if (grid.rows[r].size() != grid.rows[0].size())
+      problems.push_back({{grid.text_row[r], 0}, "this row has " + std::to_string(grid.rows[r].size()) +
+                                                     " units, the first has " + std::to_string(grid.rows[0].size())});
+  return grid;
+}
+
+// The cells of a well-formed unit grid: each letter's bounding rectangle, which it must fill
+// alone, and a cell of its own per '+'.
+std::vector<CupboardCell> cells_of(const UnitGrid& grid, LayoutProblems& problems) {
+  const int height = static_cast<int>(grid.rows.size()), width = static_cast<int>(grid.rows[0].size());
+  const auto at = [&](int r, int c) -> const std::pair<char, int>& {
+    return grid.rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+  };
+  std::vector<CupboardCell> cells;
+  std::map<char, std::array<int, 4>> extent;  // min col, max col, min row, max row (rows from the top)
   for (int r = 0; r < height; ++r)
     for (int c = 0; c < width; ++c) {
-      const char ch = grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)].first;
-      if (ch == '+') {
-        const int row = height - 1 - r;
-        out.cells.push_back({"c" + std::to_string(c) + "r" + std::to_string(row), c, row, 1, 1});
-        continue;
-      }
-      if (ch == '.') continue;
-      auto [it, fresh] = extent.try_emplace(ch, c, c, r, r);
-      if (!fresh) {
-        auto& [c0, c1, r0, r1] = it->second;
-        c0 = std::min(c0, c);
-        c1 = std::max(c1, c);
-        r0 = std::min(r0, r);
-        r1 = std::max(r1, r);
-      }
+      const char ch = at(r, c).first;
+      if (ch == '+') cells.push_back({"c" + std::to_string(c) + "r" + std::to_string(height - 1 - r), c, height - 1 - r, 1, 1});
+      if (ch == '+' || ch == '.') continue;
+      auto [it, fresh] = extent.try_emplace(ch, std::array<int, 4>{c, c, r, r});
+      auto& e = it->second;
+      e = {std::min(e[0], c), std::max(e[1], c), std::min(e[2], r), std::max(e[3], r)};
     }
   for (const auto& [ch, e] : extent) {
-    const auto [c0, c1, r0, r1] = e;
     bool filled = true;
-    for (int r = r0; r <= r1 && filled; ++r)
-      for (int c = c0; c <= c1 && filled; ++c) {
-        const auto& unit = grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-        if (unit.first != ch) {
-          problems.push_back({{text_row[static_cast<std::size_t>(r)], unit.second}, std::string("cell ") + ch +
-                                                    " is not a rectangle: this unit lies inside its extent but is '" +
-                                                    unit.first + "'"});
-          filled = false;
-        }
+    for (int r = e[2]; r <= e[3] && filled; ++r)
+      for (int c = e[0]; c <= e[1] && filled; ++c) {
+        if (at(r, c).first == ch) continue;
+        problems.push_back({{grid.text_row[static_cast<std::size_t>(r)], at(r, c).second},
+                            std::string("cell ") + ch + " is not a rectangle: this unit lies inside its extent but is '" +
+                                at(r, c).first + "'"});
+        filled = false;
       }
-    out.cells.push_back({std::string(1, ch), c0, height - 1 - r1, c1 - c0 + 1, r1 - r0 + 1});
+    cells.push_back({std::string(1, ch), e[0], height - 1 - e[3], e[1] - e[0] + 1, e[3] - e[2] + 1});
   }
+  return cells;
+}
+
+}  // namespace
+
+std::optional<CupboardLayout> parse_layout(std::string name, const std::vector<std::string>& rows,
+                                           std::vector<std::pair<std::pair<int, int>, std::string>>& problems) {
+  const std::size_t before = problems.size();
+  const UnitGrid grid = read_units(rows, problems);
+  if (problems.size() != before) return std::nullopt;
+  CupboardLayout out{std::move(name), cells_of(grid, problems)};
   if (problems.size() != before) return std::nullopt;
   return out;
 }

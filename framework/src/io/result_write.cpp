@@ -70,6 +70,7 @@ json result_json(const JointPlan& plan, const ResultInfo& info) {
     const DecomposedDesign& dd = d.designs[di];
     json jd;
     jd["name"] = dp.design;
+    if (dd.certificate) jd["certificate"] = true;  // planned to certify a tiling; no part is made for it
     // Placement i is cage i; its name is the assembly's ("P3", or "P3#2" for a second one).
     std::vector<int> instances(d.parts.size(), 0);
     std::vector<bool> repeated(dd.cages.size(), false);

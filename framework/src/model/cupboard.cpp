@@ -529,6 +529,7 @@ TiledCupboards make_cupboards(const CupboardUnit& unit, const std::vector<Cupboa
     std::vector<CageId> expected;
     for (std::size_t i = 0; i < b.boards.size(); ++i)
       if (b.boards[i].role == BoardRole::Top) expected.push_back(CageId(static_cast<CageId::value_type>(i)));
+    b.design.certificate = true;
     out.windows.designs.push_back(DesignId(static_cast<DesignId::value_type>(designs.size())));
     out.windows.expected_keys.push_back(std::move(expected));
     designs.push_back(std::move(b.design));

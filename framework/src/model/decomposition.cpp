@@ -429,6 +429,7 @@ std::vector<std::string> lost_alignments(const Decomposition& d, const CageSet& 
 std::size_t copies_needed(const Decomposition& d, PartId part) {
   std::size_t most = 0;
   for (const DecomposedDesign& design : d.designs) {
+    if (design.certificate) continue;
     const auto n = static_cast<std::size_t>(std::count_if(design.cages.begin(), design.cages.end(),
                                                           [&](const DecomposedCage& c) { return c.part == part; }));
     most = std::max(most, n);

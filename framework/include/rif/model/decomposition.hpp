@@ -179,6 +179,10 @@ struct DecomposedDesign {
   /// only from pushing into it. Every other face contact is a joint. Empty for decompositions
   /// made by decomposers.* (a tiling rule may ask for them, rif/model/cupboard.hpp).
   std::vector<std::pair<CageId, CageId>> plain_contacts;
+  /// True for a design made to certify a tiling (a certificate window of rif/model/cupboard.hpp)
+  /// rather than asked for: planned and written out like the others, so that the claim can be
+  /// checked, but no part is made for it (copies_needed leaves it out).
+  bool certificate = false;
   /// The extra parts proposed (inserted or not), one per weak edge found before insertion.
   std::vector<ExtraPartProposal> extra_parts;
   /// The design's C3 of Eq. 2: per input cage, vol(pieces ∩ references) / vol(pieces ∪
@@ -364,7 +368,7 @@ std::vector<std::string> check_decomposition(const Decomposition& d, const CageS
 std::vector<std::string> lost_alignments(const Decomposition& d, const CageSet& input, const SemanticsSet& semantics);
 
 /// How many pieces of `part` must be made: the most cages any one design fills with it (a
-/// design standing alone uses that many at once).
+/// design standing alone uses that many at once); certificate designs do not count.
 std::size_t copies_needed(const Decomposition& d, PartId part);
 
 /// The merged joint locations of every part given the cages' poses (the "simplify connections"

@@ -207,22 +207,23 @@ std::vector<std::vector<std::uint32_t>> blocked_by(const BlockingGraphs& g, std:
 
 // The parts of a set worth testing for a move alone: every part at first, then only those a
 // removal may have freed (the removed parts stood in their way); a part tested and found held
-// stays out until then. Taken lowest index first, so the part chosen is the lowest-index part
-// that can leave alone, as a scan of the whole set would choose it.
+// stays out until then. Taken in rank order, so the part chosen is the first in that order of
+// the parts that can leave alone, as a scan of the whole set in that order would choose it.
 class Candidates {
  public:
-  explicit Candidates(std::size_t n) : queued_(n, false) {}
+  // `rank[i]`: part i's place in the order parts are preferred in (0 first).
+  explicit Candidates(const std::vector<std::size_t>& rank) : rank_(rank), queued_(rank.size(), false) {}
   void add(std::size_t i) {
     if (queued_[i]) return;
     queued_[i] = true;
-    heap_.push(i);
+    heap_.push({rank_[i], i});
   }
   void add_all(const PartSet& set) {
     for (std::size_t i = set.first(); i < set.universe(); i = set.next(i)) add(i);
   }
   bool empty() const { return heap_.empty(); }
   std::size_t pop() {
-    const std::size_t i = heap_.top();
+    const std::size_t i = heap_.top().second;
     heap_.pop();
     queued_[i] = false;
     return i;
@@ -232,16 +233,26 @@ class Candidates {
   }
 
  private:
+  const std::vector<std::size_t>& rank_;
   std::vector<bool> queued_;
-  std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> heap_;
+  std::priority_queue<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>,
+                      std::greater<>>
+      heap_;
 };
 
-DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
+// Parts in index order: the lowest-index part that can leave goes first.
+std::vector<std::size_t> index_rank(std::size_t n) {
+  std::vector<std::size_t> rank(n);
+  for (std::size_t i = 0; i < n; ++i) rank[i] = i;
+  return rank;
+}
+
+DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n, const std::vector<std::size_t>& rank) {
   DisassemblyPlan plan;
   PartSet remaining = PartSet::full(n);
   plan.states = 1;
   const std::vector<std::vector<std::uint32_t>> freed_by = blocked_by(g, n);
-  Candidates candidates(n);
+  Candidates candidates(rank);
   candidates.add_all(remaining);
   const auto taken_out = [&](std::size_t p) {
     for (const std::uint32_t a : freed_by[p])
@@ -319,7 +330,7 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
 }  // namespace
 
 DisassemblyPlan plan_disassembly(const Assembly& assembly) {
-  return plan_removal(removal_graphs(assembly), assembly.parts.size());
+  return plan_removal(removal_graphs(assembly), assembly.parts.size(), index_rank(assembly.parts.size()));
 }
 
 DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Length tolerance) {
@@ -353,7 +364,7 @@ DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Le
         if (in_way(a, d, b)) g.add_block(a, b, d);
         if (in_way(a, opposite(d), b)) g.add_block(a, b, opposite(d));
       }
-  return plan_removal(g, n);
+  return plan_removal(g, n, index_rank(n));
 }
 
 // =============================================================================================

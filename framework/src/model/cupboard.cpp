@@ -23,10 +23,12 @@ int top_of(const CupboardCell& c) { return c.row + c.rows; }
 
 bool overlap(int a0, int a1, int b0, int b1) { return std::max(a0, b0) < std::min(a1, b1); }
 
+// Cells from the top row down, left to right: planners take out the lowest-numbered part that
+// can leave first, so a cupboard comes apart from the top and goes together from the floor.
 std::vector<CupboardCell> ordered_cells(const CupboardLayout& layout) {
   std::vector<CupboardCell> cells = layout.cells;
   std::stable_sort(cells.begin(), cells.end(), [](const CupboardCell& a, const CupboardCell& b) {
-    return std::tie(a.row, a.column) < std::tie(b.row, b.column);
+    return std::tuple(-(a.row + a.rows), a.column) < std::tuple(-(b.row + b.rows), b.column);
   });
   return cells;
 }
@@ -391,16 +393,16 @@ std::vector<CupboardBoard> cupboard_boards(const CupboardUnit& u, const Cupboard
     const auto add = [&](BoardRole role, Box box, std::string suffix) {
       out.push_back({i, role, c.columns, c.rows, box, c.name + "." + std::string(to_string(role)) + suffix});
     };
-    add(BoardRole::Bottom, {{x0, 0, z0}, {x1, D, z0 + t}}, "");
-    add(BoardRole::Left, {{x0, 0, z0 + t}, {x0 + t, D, z1}}, "");
-    add(BoardRole::Right, {{x1 - t, 0, z0 + t}, {x1, D, z1}}, "");
-    if (u.back) add(BoardRole::Back, {{x0, D, z0 + t}, {x1, D + t, z1 + t}}, "");
     const auto tops = exposed_top(c, cells);
     for (std::size_t k = 0; k < tops.size(); ++k) {
       const Box box{{W * tops[k].first, 0, z1}, {W * tops[k].second, D, z1 + t}};
       out.push_back({i, BoardRole::Top, tops[k].second - tops[k].first, c.rows, box,
                      c.name + ".top" + (tops.size() > 1 ? std::to_string(k + 1) : "")});
     }
+    if (u.back) add(BoardRole::Back, {{x0, D, z0 + t}, {x1, D + t, z1 + t}}, "");
+    add(BoardRole::Left, {{x0, 0, z0 + t}, {x0 + t, D, z1}}, "");
+    add(BoardRole::Right, {{x1 - t, 0, z0 + t}, {x1, D, z1}}, "");
+    add(BoardRole::Bottom, {{x0, 0, z0}, {x1, D, z0 + t}}, "");
   }
   return out;
 }

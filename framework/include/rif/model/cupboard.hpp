@@ -76,7 +76,7 @@ struct CupboardCell {
 struct CupboardLayout {
   /// The design's name.
   std::string name;
-  /// The cells, in any order (make_cupboards orders them by row, then column).
+  /// The cells, in any order (cupboard_boards orders them).
   std::vector<CupboardCell> cells;
 };
 
@@ -123,7 +123,7 @@ ConnectionRule stacked_rule();
 
 /// One board of a layout.
 struct CupboardBoard {
-  /// The cell it belongs to (index into the layout's cells as make_cupboards orders them).
+  /// The cell it belongs to (index into the layout's cells in cupboard_boards' order).
   std::size_t cell = 0;
   /// Its role there.
   BoardRole role = BoardRole::Bottom;
@@ -137,9 +137,9 @@ struct CupboardBoard {
   std::string label;
 };
 
-/// The boards of `layout` on `unit`, cell by cell (cells by row, then column; in a cell: bottom,
-/// left, right, back, then its top boards from left to right). The layout must be valid
-/// (check_layout).
+/// The boards of `layout` on `unit`, cell by cell (cells from the highest top edge down, then left
+/// to right; in a cell: its top boards from left to right, back, left, right, bottom: the order
+/// in which a cupboard comes apart from the top). The layout must be valid (check_layout).
 std::vector<CupboardBoard> cupboard_boards(const CupboardUnit& unit, const CupboardLayout& layout);
 
 /// Everything wrong with `unit` (empty when sound): boards thinner than 3 mm, or a pitch or

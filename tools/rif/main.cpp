@@ -1,9 +1,10 @@
 // rif: the command line (DESIGN.md section 5).
-//   rif run CONFIG [-o OUT] [--seed N] [--threads N] [--set key=value ...] [--quiet] [--progress=json]
+//   rif run CONFIG [-o OUT] [--seed N] [--threads N] [--set key=value ...] [--quiet] [--progress=auto|bar|json|none]
 //   rif validate CONFIG
 //   rif analyze FILE [--json] [--max-states N]
 //   rif plugins [--json]
 //   rif verify OUT [--json] [--clearance MM]
+//   rif view OUT [--serve] [--port N]
 // Exit codes: 0 done, 1 no solution under the constraints, 2 bad input or config, 3 internal error.
 
 #include <CLI/CLI.hpp>
@@ -20,13 +21,17 @@
 #include "rif/config/experiment.hpp"
 #include "rif/io/analysis_report.hpp"
 #include "rif/io/assembly_yaml.hpp"
+#include "rif/io/output_folder.hpp"
 #include "rif/io/puz.hpp"
 #include "rif/io/result_json.hpp"
 #include "rif/io/result_write.hpp"
 #include "rif/io/stats_table.hpp"
 #include "rif/analysis/geometric_check.hpp"
 #include "rif/model/joint_plan.hpp"
+#include "interrupts.hpp"
+#include "progress_view.hpp"
 #include "verify_command.hpp"
+#include "view_command.hpp"
 #include "rif/pipeline/pipeline.hpp"
 #include "rif/plugin/builtin.hpp"
 #include "rif/plugin/registry.hpp"
@@ -144,50 +149,32 @@ struct RunFlags {
 
 int cmd_run(const RunFlags& flags) {
   const rif::Registry registry = make_registry();
-  rif::pipeline::Prepared prepared = rif::pipeline::prepare(flags.config, flags.overrides, registry);
+  // OUT is checked with the config, so that a run that could not write its output never starts.
+  rif::config::Diagnostics out_problems;
+  const std::optional<fs::path> out = rif::io::resolve_output_folder(flags.out, flags.config, out_problems);
+  rif::pipeline::Prepared prepared = rif::pipeline::prepare(flags.config, flags.overrides, registry, out_problems);
   const rif::config::ExperimentConfig& config = prepared.config;
   rif::pipeline::Pipeline& pipeline = prepared.pipeline;
 
   // Nothing half-written: stages write into a staging folder beside OUT, which replaces OUT only
-  // once every stage has finished.
-  const fs::path out = fs::absolute(flags.out);
-  const fs::path staging = out.parent_path() / (out.filename().string() + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging);
-  struct Cleanup {
-    fs::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      if (!dir.empty()) fs::remove_all(dir, ec);
-    }
-  } cleanup{staging};
+  // once every stage has finished (rif/io/output_folder.hpp).
+  rif::io::OutputFolder output(*out);
+  const rif::cli::RemoveStagingOnSignal interrupts(output);
+  const fs::path& staging = output.staging();
+  for (const std::string& note : output.cleaned()) std::cerr << "rif: " << note << "\n";
 
   rif::pipeline::RunOptions options;
   options.output_dir = staging.string();
   options.threads = flags.threads;
   options.seed = flags.seed;
   options.registry = &registry;
-  const bool json_progress = flags.progress == "json";
-  options.on_warning = [&](std::string_view w) {
-    if (json_progress) std::cerr << nlohmann::json{{"event", "warning"}, {"message", std::string(w)}}.dump() << "\n";
-    else std::cerr << "warning: " << w << "\n";
-  };
-  options.on_info = [&](std::string_view m) {
-    if (!flags.quiet && !json_progress) std::cerr << m << "\n";
-  };
+  rif::cli::ProgressView view(rif::cli::progress_mode(flags.quiet, flags.progress, ::isatty(STDERR_FILENO) != 0),
+                              std::cerr);
+  options.on_warning = [&](std::string_view w) { view.warning(w); };
+  options.on_info = [&](std::string_view m) { view.info(m); };
+  options.on_progress = [&](const rif::pipeline::ProgressUpdate& u) { view.progress(u); };
   rif::pipeline::Context ctx(config, options);
-  const auto observer = [&](const rif::pipeline::StageEvent& e) {
-    const bool started = e.phase == rif::pipeline::StageEvent::Phase::Started;
-    if (json_progress) {
-      nlohmann::json j{{"event", started ? "stage_started" : "stage_finished"}, {"index", e.index}, {"count", e.count},
-                       {"id", e.id}, {"type", e.type}};
-      if (!started) j["seconds"] = e.seconds;
-      std::cerr << j.dump() << "\n";
-    } else if (!flags.quiet && !started) {
-      std::fprintf(stderr, "[%zu/%zu] %s (%s): %.3f s\n", e.index + 1, e.count, e.id.c_str(), e.type.c_str(), e.seconds);
-    }
-  };
-  const auto timings = pipeline.run(ctx, observer);
+  const auto timings = pipeline.run(ctx, [&](const rif::pipeline::StageEvent& e) { view.stage(e); });
 
   nlohmann::json run;
   run["format"] = "rif-run/1";
@@ -217,31 +204,26 @@ int cmd_run(const RunFlags& flags) {
     rif::io::write_result_json((staging / "result.json").string(), plan, info);
     // The paper's Table 1 for this run, beside the paper's own figures.
     const std::string table = rif::io::stats_markdown(plan, timings, config.name);
-    std::ofstream(staging / "stats.md") << table;
-    if (!flags.quiet) std::cerr << table;
+    std::ofstream(staging / "stats.md") << table << rif::io::pictures_markdown(plan, staging.string());
+    view.text(table);
     // With the part solids written, the independent geometric check judges the output before
     // it replaces OUT: a plan whose geometry does not hold up is an error, not a result.
     if (meshes) {
       const rif::GeometricReport report = rif::check_output_dir(staging.string());
       std::ofstream(staging / "verification.txt") << rif::to_text(report);
       if (!report.ok) {
-        const fs::path failed = out.parent_path() / (out.filename().string() + ".failed");
-        std::error_code rm;
-        fs::remove_all(failed, rm);
-        fs::rename(staging, failed);
-        cleanup.dir.clear();
+        fs::path failed = *out;
+        failed += ".failed";
+        output.commit_as(failed);
         std::cerr << rif::to_text(report);
         throw std::logic_error("the geometric verification of the output failed (kept in " + failed.string() + ")");
       }
-      if (!flags.quiet) std::cerr << "rif: geometric verification passed (" << report.designs.size() << " designs)\n";
+      view.info("rif: geometric verification passed (" + std::to_string(report.designs.size()) + " designs)");
     }
   }
 
-  std::error_code ec;
-  fs::remove_all(out, ec);
-  fs::rename(staging, out);
-  cleanup.dir.clear();
-  if (!flags.quiet) std::cerr << "rif: wrote " << out.string() << "\n";
+  output.commit();
+  view.info("rif: wrote " + out->string());
   return kExitDone;
 }
 
@@ -260,7 +242,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", run_flags.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
   run->add_option("--set", run_flags.overrides, "override a config value: key.path=value")->take_all();
   run->add_flag("--quiet", run_flags.quiet, "print nothing but errors");
-  run->add_option("--progress", run_flags.progress, "progress events as JSON lines on stderr")->check(CLI::IsMember({"json"}));
+  run->add_option("--progress", run_flags.progress,
+                  "auto (a bar on a terminal), bar, json (JSON lines on stderr) or none")
+      ->check(CLI::IsMember({"auto", "bar", "json", "none"}));
 
   std::string validate_config;
   std::vector<std::string> validate_overrides;
@@ -284,6 +268,14 @@ int main(int argc, char** argv) {
   verify->add_flag("--json", verify_json, "print JSON");
   verify->add_option("--clearance", verify_clearance, "per-side clearance of the joints, mm")->check(CLI::NonNegativeNumber);
 
+  std::string view_dir;
+  bool view_serve = false;
+  int view_port = 8017;
+  CLI::App* view = app.add_subcommand("view", "the run's browser viewer: print its path, or serve OUT on localhost");
+  view->add_option("out", view_dir, "an OUT folder written by rif run")->required();
+  view->add_flag("--serve", view_serve, "serve OUT on http://127.0.0.1 until interrupted");
+  view->add_option("--port", view_port, "port for --serve (0: any free one)")->check(CLI::Range(0, 65535));
+
   bool plugins_json = false;
   CLI::App* plugins = app.add_subcommand("plugins", "list the registered plugins and their options");
   plugins->add_flag("--json", plugins_json, "print JSON");
@@ -301,6 +293,7 @@ int main(int argc, char** argv) {
     if (*analyze) return cmd_analyze(analyze_file, analyze_json, max_states);
     if (*plugins) return cmd_plugins(plugins_json);
     if (*verify) return rif::cli::run_verify_command(verify_dir, verify_json, verify_clearance, std::cout, std::cerr);
+    if (*view) return rif::cli::run_view_command(view_dir, view_serve, view_port, std::cout, std::cerr);
   } catch (const rif::config::ConfigError& e) {
     return report_config_error(e);
   } catch (const rif::pipeline::NoSolutionError& e) {

@@ -29,3 +29,7 @@ pipeline:
   - { id: instructions, type: exporters.instructions }
   - { id: export_cages, type: exporters.cages }
   - { id: report, type: exporters.decomposition }
+  - { id: pictures, type: exporters.pictures }
+  - { id: gltf, type: exporters.gltf }
+  - { id: print, type: exporters.3mf }
+  - { id: viewer, type: exporters.viewer }

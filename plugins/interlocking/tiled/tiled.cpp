@@ -27,6 +27,23 @@ std::vector<std::size_t> search_order(const Decomposition& d, const std::vector<
   return order;
 }
 
+// How many keys of design `di` leave along `dir` (a key's joints all leave it free the same way).
+// A cupboard stands with its back (+y) to a wall: a key that leaves there is out of reach.
+std::size_t keys_leaving(const pipeline::PlanningProblem& p, std::size_t di, const FoundPlan& plan, Direction dir) {
+  std::size_t n = 0;
+  const auto& connections = p.model.connections[di];
+  for (const CageId k : plan.keys[di]) {
+    for (std::size_t c = 0; c < connections.size(); ++c) {
+      const bool at_a = connections[c].cage_a == k, at_b = connections[c].cage_b == k;
+      if (!at_a && !at_b) continue;
+      const DirectionCode wa = p.checker->joint_direction(di, c, plan.codes);
+      if (wa >= 0 && (at_a ? direction_from_index(wa) : opposite(direction_from_index(wa))) == dir) ++n;
+      break;
+    }
+  }
+  return n;
+}
+
 std::string verdict_counts(const std::vector<std::size_t>& failures) {
   static const char* kNames[] = {"valid", "non-compatible", "non-assemblable", "non-interlocking", "unstable",
                                  "valid with other keys than its top shelves"};
@@ -97,18 +114,20 @@ pipeline::PlanOutcome Tiled::plan(std::shared_ptr<const pipeline::PlanningProble
     return out;
   }
 
-  // The plans by score: fewest keys in the worst design, then in all, then the least
-  // undesirable; the first whose part solids hold (when the stage judges them) is the plan.
+  // The plans by score: fewest keys in the worst design, then in all, then the fewest keys
+  // leaving towards the back, then the least undesirable; the first whose part solids hold
+  // (when the stage judges them) is the plan.
   UndesirableEstimator estimator(d, problem->model, problem->catalog, found.plans.front().codes);
-  std::vector<std::pair<std::tuple<std::size_t, std::size_t, double>, std::size_t>> ranked;
+  std::vector<std::pair<std::tuple<std::size_t, std::size_t, std::size_t, double>, std::size_t>> ranked;
   for (std::size_t i = 0; i < found.plans.size(); ++i) {
-    std::size_t most = 0, total = 0;
+    std::size_t most = 0, total = 0, back = 0;
     for (std::size_t di = 0; di < d.designs.size(); ++di) {
       if (window[di]) continue;
       most = std::max(most, found.plans[i].keys[di].size());
       total += found.plans[i].keys[di].size();
+      back += keys_leaving(*problem, di, found.plans[i], Direction::PosY);
     }
-    ranked.push_back({{most, total, estimator.penalty(found.plans[i].codes)}, i});
+    ranked.push_back({{most, total, back, estimator.penalty(found.plans[i].codes)}, i});
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -9,8 +9,9 @@
 /// design judged whole by the plan checker (compatibility, straight-line assemblability,
 /// interlocking with at most max_keys keys, functional stability). Among the complete plans
 /// found (up to `plans`), it keeps the one with the fewest keys in its worst design, then the
-/// fewest in all, then the least undesirable (unused half joints on outer and floor faces,
-/// tenons standing out of them). The search is bounded by a count of design checks, so that a
+/// fewest in all, then the fewest keys that leave towards the back (+y: a cupboard stands
+/// against a wall), then the least undesirable (unused half joints on outer and floor faces,
+/// tenons standing out of them), and of those, the first whose part solids hold. The search is bounded by a count of design checks, so that a
 /// seed gives the same plan on any machine; when it ends within the bound having found no
 /// plan, no plan exists with the catalog and the rules given, and the stage says so.
 

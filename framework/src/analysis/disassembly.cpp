@@ -6,6 +6,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <queue>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -33,12 +34,15 @@ namespace {
 BlockingGraphs removal_graphs(const Assembly& assembly) {
   const std::size_t n = assembly.parts.size();
   BlockingGraphs g(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::size_t b = a + 1; b < n; ++b) {
-      for (Direction d : {Direction::PosX, Direction::PosY, Direction::PosZ}) {
-        if (in_swept_path(assembly.parts[a].box, d, assembly.parts[b].box)) g.add_block(a, b, d);
-        if (in_swept_path(assembly.parts[a].box, opposite(d), assembly.parts[b].box)) g.add_block(a, b, opposite(d));
-      }
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (const AssemblyPart& p : assembly.parts) boxes.push_back(p.box);
+  // Only boxes whose projections along an axis overlap can be in each other's way along it.
+  for (int ax = 0; ax < 3; ++ax) {
+    const Direction d = make_direction(ax, 1);
+    for (const auto& [a, b] : overlapping_projections(boxes, ax)) {
+      if (in_swept_path(boxes[a], d, boxes[b])) g.add_block(a, b, d);
+      if (in_swept_path(boxes[a], opposite(d), boxes[b])) g.add_block(a, b, opposite(d));
     }
   }
   for (const AssemblyJoint& j : assembly.joints) g.add_joint(j.a, j.b, j.free_direction_of_a);
@@ -108,10 +112,152 @@ namespace {
 
 // The greedy removal of the file comment over removal graphs R(d) (a -> b: b is in the way of a
 // leaving along d), whatever they were made from.
-DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
+// The strongly connected components of G(d) restricted to `within` that no edge leaves (sink
+// components), each as its members in increasing order. Tarjan's algorithm without recursion,
+// on the bit rows.
+std::vector<std::vector<std::size_t>> sink_components(const BlockingGraphs& g, Direction d, const PartSet& within,
+                                                      std::size_t n) {
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> order(n, kNone), low(n, 0), component(n, kNone);
+  std::vector<std::size_t> stack, path;
+  std::vector<std::vector<std::size_t>> components;
+  std::vector<bool> on_stack(n, false);
+  // Per part on the search path, the next word and bits of its row still to visit.
+  struct Frame {
+    std::size_t part, word;
+    PartSet::Word bits;
+  };
+  std::vector<Frame> frames;
+  std::size_t counter = 0;
+  const PartSet::Word* in = within.words();
+  const auto open = [&](std::size_t v) {
+    order[v] = low[v] = counter++;
+    stack.push_back(v);
+    on_stack[v] = true;
+    frames.push_back({v, 0, g.row(d, v)[0] & in[0]});
+  };
+  for (std::size_t root = within.first(); root < n; root = within.next(root)) {
+    if (order[root] != kNone) continue;
+    open(root);
+    while (!frames.empty()) {
+      Frame& f = frames.back();
+      while (!f.bits && ++f.word < g.words_per_row()) f.bits = g.row(d, f.part)[f.word] & in[f.word];
+      if (f.bits) {
+        const std::size_t w = f.word * 64 + static_cast<std::size_t>(std::countr_zero(f.bits));
+        f.bits &= f.bits - 1;
+        if (order[w] == kNone) {
+          open(w);
+        } else if (on_stack[w]) {
+          low[f.part] = std::min(low[f.part], order[w]);
+        }
+        continue;
+      }
+      const std::size_t v = f.part;
+      frames.pop_back();
+      if (!frames.empty()) low[frames.back().part] = std::min(low[frames.back().part], low[v]);
+      if (low[v] != order[v]) continue;
+      std::vector<std::size_t> members;
+      std::size_t x;
+      do {
+        x = stack.back();
+        stack.pop_back();
+        on_stack[x] = false;
+        component[x] = components.size();
+        members.push_back(x);
+      } while (x != v);
+      std::sort(members.begin(), members.end());
+      components.push_back(std::move(members));
+    }
+  }
+  // A component is a sink when no edge leaves it (within the set).
+  std::vector<std::vector<std::size_t>> sinks;
+  for (std::size_t c = 0; c < components.size(); ++c) {
+    bool leaves = false;
+    for (const std::size_t v : components[c]) {
+      const PartSet::Word* row = g.row(d, v);
+      for (std::size_t w = 0; w < g.words_per_row() && !leaves; ++w)
+        for (PartSet::Word bits = row[w] & in[w]; bits && !leaves; bits &= bits - 1)
+          leaves = component[w * 64 + static_cast<std::size_t>(std::countr_zero(bits))] != c;
+      if (leaves) break;
+    }
+    if (!leaves) sinks.push_back(std::move(components[c]));
+  }
+  return sinks;
+}
+
+// Per part b, the parts a with b in some row of a (what b stands in the way of), each once.
+std::vector<std::vector<std::uint32_t>> blocked_by(const BlockingGraphs& g, std::size_t n) {
+  std::vector<std::vector<std::uint32_t>> out(n);
+  std::vector<std::size_t> last(n, n);  // the a last listed for each b, to list each a once
+  for (std::size_t a = 0; a < n; ++a) {
+    for (Direction d : kAllDirections) {
+      const PartSet::Word* row = g.row(d, a);
+      for (std::size_t w = 0; w < g.words_per_row(); ++w) {
+        for (PartSet::Word bits = row[w]; bits; bits &= bits - 1) {
+          const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+          if (last[b] == a) continue;
+          last[b] = a;
+          out[b].push_back(static_cast<std::uint32_t>(a));
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// The parts of a set worth testing for a move alone: every part at first, then only those a
+// removal may have freed (the removed parts stood in their way); a part tested and found held
+// stays out until then. Taken in rank order, so the part chosen is the first in that order of
+// the parts that can leave alone, as a scan of the whole set in that order would choose it.
+class Candidates {
+ public:
+  // `rank[i]`: part i's place in the order parts are preferred in (0 first).
+  explicit Candidates(const std::vector<std::size_t>& rank) : rank_(rank), queued_(rank.size(), false) {}
+  void add(std::size_t i) {
+    if (queued_[i]) return;
+    queued_[i] = true;
+    heap_.push({rank_[i], i});
+  }
+  void add_all(const PartSet& set) {
+    for (std::size_t i = set.first(); i < set.universe(); i = set.next(i)) add(i);
+  }
+  bool empty() const { return heap_.empty(); }
+  std::size_t pop() {
+    const std::size_t i = heap_.top().second;
+    heap_.pop();
+    queued_[i] = false;
+    return i;
+  }
+  void clear() {
+    while (!heap_.empty()) pop();
+  }
+
+ private:
+  const std::vector<std::size_t>& rank_;
+  std::vector<bool> queued_;
+  std::priority_queue<std::pair<std::size_t, std::size_t>, std::vector<std::pair<std::size_t, std::size_t>>,
+                      std::greater<>>
+      heap_;
+};
+
+// Parts in index order: the lowest-index part that can leave goes first.
+std::vector<std::size_t> index_rank(std::size_t n) {
+  std::vector<std::size_t> rank(n);
+  for (std::size_t i = 0; i < n; ++i) rank[i] = i;
+  return rank;
+}
+
+DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n, const std::vector<std::size_t>& rank) {
   DisassemblyPlan plan;
   PartSet remaining = PartSet::full(n);
   plan.states = 1;
+  const std::vector<std::vector<std::uint32_t>> freed_by = blocked_by(g, n);
+  Candidates candidates(rank);
+  candidates.add_all(remaining);
+  const auto taken_out = [&](std::size_t p) {
+    for (const std::uint32_t a : freed_by[p])
+      if (remaining.contains(a)) candidates.add(a);
+  };
   // A group that slides out whole must then come apart too, so each one taken out is put aside
   // and taken apart after the rest (the moves that separate it come after the move that took
   // it out). Removing a group never adds an obstacle, so whatever is removable now stays
@@ -123,12 +269,16 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
       if (pending.empty()) break;
       remaining = pending.back();
       pending.pop_back();
+      candidates.clear();
+      candidates.add_all(remaining);
       continue;
     }
     // A single part with nothing of the rest in its way is the common case; finding one costs a
     // row test, while group closures below cost a search per part and direction.
     std::optional<std::pair<std::size_t, Direction>> single;
-    for (std::size_t i = remaining.first(); i < n && !single; i = remaining.next(i)) {
+    while (!single && !candidates.empty()) {
+      const std::size_t i = candidates.pop();
+      if (!remaining.contains(i)) continue;
       for (Direction d : kAllDirections) {
         if (!row_meets(g, d, i, remaining)) {
           single.emplace(i, d);
@@ -139,17 +289,27 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
     if (single) {
       plan.moves.push_back({{single->first}, single->second, std::nullopt});
       remaining.erase(single->first);
+      taken_out(single->first);
       ++plan.states;
       continue;
     }
+    // The smallest group that can move: a sink component of some G(d) on the rest (the least
+    // closed set holding a part is all it reaches, least for a part of a sink component), the
+    // one with the lowest part, then the first direction, among equals: the group a search from
+    // every part along every direction would find first.
     std::optional<std::pair<PartSet, Direction>> best;
-    PartSet group(n);
-    std::vector<std::size_t> stack;
-    for (std::size_t i = remaining.first(); i < n; i = remaining.next(i)) {
-      for (Direction d : kAllDirections) {
-        closure_within(g, d, i, remaining, group, stack);
-        if (group == remaining) continue;
-        if (!best || group.count() < best->first.count()) best.emplace(group, d);
+    std::size_t best_low = n;
+    for (Direction d : kAllDirections) {
+      for (std::vector<std::size_t>& members : sink_components(g, d, remaining, n)) {
+        if (members.size() == remaining.count()) continue;
+        const std::size_t low = members.front();
+        if (best && (members.size() > best->first.count() ||
+                     (members.size() == best->first.count() && low >= best_low)))
+          continue;
+        PartSet group(n);
+        for (const std::size_t m : members) group.insert(m);
+        best.emplace(std::move(group), d);
+        best_low = low;
       }
     }
     if (!best) {
@@ -159,6 +319,7 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
     }
     plan.moves.push_back({best->first.members(), best->second, std::nullopt});
     remaining -= best->first;
+    for (const std::size_t p : best->first.members()) taken_out(p);
     pending.push_back(best->first);
     ++plan.states;
   }
@@ -169,7 +330,7 @@ DisassemblyPlan plan_removal(const BlockingGraphs& g, std::size_t n) {
 }  // namespace
 
 DisassemblyPlan plan_disassembly(const Assembly& assembly) {
-  return plan_removal(removal_graphs(assembly), assembly.parts.size());
+  return plan_removal(removal_graphs(assembly), assembly.parts.size(), index_rank(assembly.parts.size()));
 }
 
 DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Length tolerance) {
@@ -203,7 +364,7 @@ DisassemblyPlan plan_disassembly(const std::vector<std::vector<Box>>& solids, Le
         if (in_way(a, d, b)) g.add_block(a, b, d);
         if (in_way(a, opposite(d), b)) g.add_block(a, b, opposite(d));
       }
-  return plan_removal(g, n);
+  return plan_removal(g, n, index_rank(n));
 }
 
 // =============================================================================================

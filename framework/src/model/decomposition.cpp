@@ -152,9 +152,9 @@ std::vector<std::string> check_decomposition(const Decomposition& d, const CageS
         continue;
       }
       const DecompositionPart& part = d.parts[c.part.value];
-      if (part_seen[c.part.value]) problem(where + ": part " + part.name + " is used twice in the design");
+      if (part_seen[c.part.value] && !part.tileable) problem(where + ": part " + part.name + " is used twice in the design");
+      if (!part_seen[c.part.value]) users[c.part.value].push_back(DesignId(static_cast<DesignId::value_type>(di)));
       part_seen[c.part.value] = 1;
-      users[c.part.value].push_back(DesignId(static_cast<DesignId::value_type>(di)));
       const Box placed = c.pose.apply(Box{{0, 0, 0}, part.size});
       if (placed != c.box) {
         problem(where + ": part " + part.name + " of size " + format_mm(part.size) + " mm placed by its pose is " +
@@ -429,6 +429,7 @@ std::vector<std::string> lost_alignments(const Decomposition& d, const CageSet& 
 std::size_t copies_needed(const Decomposition& d, PartId part) {
   std::size_t most = 0;
   for (const DecomposedDesign& design : d.designs) {
+    if (design.certificate) continue;
     const auto n = static_cast<std::size_t>(std::count_if(design.cages.begin(), design.cages.end(),
                                                           [&](const DecomposedCage& c) { return c.part == part; }));
     most = std::max(most, n);

@@ -2,7 +2,10 @@
 /// @file Axis-aligned boxes with integer corners: cages, parts and joint regions are all boxes.
 
 #include <optional>
+#include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rif/geometry/direction.hpp"
 #include "rif/geometry/vec.hpp"
@@ -50,6 +53,28 @@ struct BoxContact {
 /// The face contact from a to b, if the boxes touch on a patch of positive area and do not
 /// overlap. Boxes that share only an edge or a corner are not in contact.
 std::optional<BoxContact> face_contact(const Box& a, const Box& b);
+
+/// One face contact among a list of boxes: boxes `a` < `b` (positions), as face_contact(a, b).
+struct IndexedContact {
+  /// The box with the smaller position.
+  std::size_t a = 0;
+  /// The other.
+  std::size_t b = 0;
+  /// face_contact(boxes[a], boxes[b]).
+  BoxContact contact;
+};
+
+/// Every face contact among `boxes`, ordered by (a, b): what testing face_contact on every pair
+/// gives, found by matching faces that lie on one plane, so that the cost grows with the
+/// number of boxes times the number of boxes sharing a plane rather than with its square.
+std::vector<IndexedContact> face_contacts(const std::vector<Box>& boxes);
+
+/// Every pair (a, b), a < b by position, of `boxes` whose projections along `axis` (0, 1, 2)
+/// share interior points: the pairs where one box may lie in the other's swept path along +axis
+/// or -axis (in_swept_path is false for every other pair). Ordered by (a, b). Found through a
+/// grid over the other two axes, so that the cost grows with the pairs found rather than with
+/// the square of the number of boxes.
+std::vector<std::pair<std::size_t, std::size_t>> overlapping_projections(const std::vector<Box>& boxes, int axis);
 
 /// True when moving `moving` along d by any positive distance (up to infinity) makes its interior
 /// meet the interior of `obstacle`: the obstacle lies in the swept path.
